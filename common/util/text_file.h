@@ -1,0 +1,25 @@
+#ifndef CGNP_UTIL_TEXT_FILE_H_
+#define CGNP_UTIL_TEXT_FILE_H_
+
+#include <string>
+
+namespace cgnp {
+
+// Returns the whole content of `path`; throws InputError naming the file when it cannot be
+// read.
+std::string ReadFile(const std::string& path);
+
+// Writes `content` to `path` through a temporary file in the same folder and a rename, so
+// that readers see either the old file or the complete new one, never half of it. Throws
+// std::runtime_error naming the file on failure.
+void WriteFileAtomically(const std::string& path, const std::string& content);
+
+// The folder part of `path` ("a/b/c.txt" -> "a/b", "c.txt" -> ".").
+std::string DirectoryOf(const std::string& path);
+
+// `relative` resolved against `base_dir`, unless it is absolute.
+std::string JoinPath(const std::string& base_dir, const std::string& relative);
+
+}  // namespace cgnp
+
+#endif  // CGNP_UTIL_TEXT_FILE_H_

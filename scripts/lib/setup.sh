@@ -1,0 +1,40 @@
+# Shared by scripts/test.sh and scripts/train.sh: make sure the Debian packages in
+# scripts/packages.txt are installed, and build the project. Source it; do not run it.
+
+CGNP_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+
+# Prints the packages of scripts/packages.txt that dpkg does not report installed.
+cgnp_missing_packages() {
+  local pkg
+  while read -r pkg; do
+    case "$pkg" in ''|'#'*) continue ;; esac
+    dpkg-query -W -f='${Status}\n' "$pkg" 2>/dev/null | grep -q '^install ok installed$' \
+      || printf '%s\n' "$pkg"
+  done < "$CGNP_ROOT/scripts/packages.txt"
+}
+
+# Installs what is missing (root: one apt-get update, then apt-get install, never prompting);
+# otherwise prints the exact command to run and fails.
+cgnp_ensure_packages() {
+  local missing
+  missing=$(cgnp_missing_packages | tr '\n' ' ')
+  [ -z "${missing// /}" ] && return 0
+  local cmd="apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends $missing"
+  if [ "$(id -u)" != 0 ]; then
+    echo "Missing Debian packages: $missing" >&2
+    echo "Install them as root with:" >&2
+    echo "  sudo sh -c '$cmd'" >&2
+    return 1
+  fi
+  echo "Installing missing Debian packages: $missing"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -q </dev/null && \
+    apt-get install -y -q --no-install-recommends $missing </dev/null
+}
+
+# cgnp_build BUILD_DIR [extra cmake args...]: configure (once) and build with every core.
+cgnp_build() {
+  local dir=$1; shift
+  cmake -S "$CGNP_ROOT" -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@" >/dev/null &&
+    cmake --build "$dir" -j "$(nproc)"
+}

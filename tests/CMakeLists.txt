@@ -1,0 +1,24 @@
+include(GoogleTest)
+
+# Unit tests of the CGNP library (tests/common mirrors common/cgnp).
+add_executable(cgnp_common_tests
+  common/allele_set_test.cc
+  common/big_uint_test.cc
+  common/execution_test.cc
+  common/genome_test.cc
+  common/network_io_test.cc
+  common/thesis_xml_test.cc
+  common/example_trace_test.cc
+)
+target_link_libraries(cgnp_common_tests PRIVATE cgnp GTest::gtest_main GTest::gmock)
+target_compile_definitions(cgnp_common_tests PRIVATE CGNP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(cgnp_common_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+
+# Tests of the cgnp-worker command line, run as a real process.
+add_executable(cgnp_worker_cli_tests worker/cli_test.cc)
+target_link_libraries(cgnp_worker_cli_tests PRIVATE cgnp GTest::gtest_main)
+target_compile_definitions(cgnp_worker_cli_tests PRIVATE
+  CGNP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  CGNP_WORKER_BIN="$<TARGET_FILE:cgnp-worker>")
+add_dependencies(cgnp_worker_cli_tests cgnp-worker)
+gtest_discover_tests(cgnp_worker_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
