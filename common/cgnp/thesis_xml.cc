@@ -116,7 +116,7 @@ class Importer {
   const std::string& file_name_;
 };
 
-// `name="value"` as it appears in the file, for messages.
+// `name="value"`, for messages.
 std::string Quote(pugi::xml_attribute attribute) {
   return std::string(attribute.name()) + "=\"" + attribute.value() + "\"";
 }
@@ -264,8 +264,7 @@ void Importer::ImportConnections(pugi::xml_node element, pb::Node* node) const {
     const int index = ConnectionIndex(attribute.name());
     if (index == -2) Fail(element, where + "malformed connection attribute " + Quote(attribute));
     if (index >= count) {
-      Fail(element, where + Quote(attribute) + " but " + Quote(number) + " (con0..con" +
-                        std::to_string(count - 1) + ")");
+      Fail(element, where + Quote(attribute) + " is beyond " + Quote(number));
     }
   }
   for (int i = 0; i < count; ++i) {

@@ -5,15 +5,18 @@ namespace cgnp {
 // The keeper line is the line x = 150 mm + 37.5 mm in front of the left goal line (the front
 // edge of the goal area plus half a robot), where a keeper facing north blocks the mouth
 // without standing in its own goal area. The worker's geometry uses the same figure.
+// Steps follow the resolution of the thesis's saved networks (Appendices A-D): whole degrees
+// for the target angles (Section 7.1.3 counts 181 compare values), tenths of a degree for the
+// interception angle (86.4), hundredths of a millimetre for distances (113.72, 1620.51).
 const std::vector<VariableInfo>& Variables() {
   static const std::vector<VariableInfo> table = {
       {"TargetAngle", "angle from the robot's forward direction to the target, positive when the target is on the robot's right (clockwise)", "deg", -180, 180, 1, true},
       {"AbsTargetAngle", "|TargetAngle|", "deg", 0, 180, 1, true},
-      {"TargetDistance", "distance from the robot's centre to the target", "mm", 0, 3000, 1, true},
+      {"TargetDistance", "distance from the robot's centre to the target", "mm", 0, 3000, 0.01, true},
       {"AbsRobotNorthAngle", "angle between the robot's forward direction and north (up the field), unsigned", "deg", 0, 180, 1, false},
-      {"RobotLeftGoalDistance", "distance from the robot's centre to the nearest point of the keeper line in front of the left goal", "mm", 0, 3000, 1, false},
-      {"LeftGoalInterceptDistance", "distance from the robot's centre to the point where the ball's path crosses the keeper line (the robot's own point on the line when the ball is not heading for it)", "mm", 0, 3000, 1, false},
-      {"RobotLeftGoalInterceptAbsAngle", "unsigned angle from the robot's forward direction to that interception point", "deg", 0, 180, 1, false},
+      {"RobotLeftGoalDistance", "distance from the robot's centre to the nearest point of the keeper line in front of the left goal", "mm", 0, 3000, 0.01, false},
+      {"LeftGoalInterceptDistance", "distance from the robot's centre to the point where the ball's path crosses the keeper line (the robot's own point on the line when the ball is not heading for it)", "mm", 0, 3000, 0.01, false},
+      {"RobotLeftGoalInterceptAbsAngle", "unsigned angle from the robot's forward direction to that interception point", "deg", 0, 180, 0.1, false},
   };
   return table;
 }

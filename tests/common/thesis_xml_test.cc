@@ -285,6 +285,19 @@ TEST(ThesisXmlErrorTest, ColumnPointsAtTheTag) {
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()).rfind("bad.xml:2:4: ", 0), 0u) << e.what();
   }
+  // Columns count characters, not bytes, and not the byte order mark.
+  try {
+    ImportThesisXml("\xEF\xBB\xBF" + Doc("<!--\xC3\xA9\xC3\xA9--><Nope/>\n"), "bad.xml");
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("bad.xml:2:10: ", 0), 0u) << e.what();
+  }
+  try {
+    ImportThesisXml("\xEF\xBB\xBF<Nope/>", "bad.xml");
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("bad.xml:1:1: ", 0), 0u) << e.what();
+  }
 }
 
 TEST(ThesisXmlErrorTest, NotWellFormed) {
@@ -323,7 +336,8 @@ TEST(ThesisXmlErrorTest, UnknownElement) {
 }
 
 TEST(ThesisXmlErrorTest, MissingAttribute) {
-  ExpectError("<GNP_NodeProcessing_GNP>\n</GNP_NodeProcessing_GNP>\n", 1, "missing attribute start");
+  ExpectError("<GNP_NodeProcessing_GNP>\n</GNP_NodeProcessing_GNP>\n", 1,
+              "missing attribute start");
   ExpectError(Doc(Line(kIf, R"(compare="5" )", "")), 2, "missing attribute compare");
   ExpectError(Doc(Line(kIf, R"(selectedDataType="TargetAngle")", "")), 2,
               "missing attribute selectedDataType");
