@@ -1,1 +1,460 @@
+// Tests of the cgnp-worker command line: the real binary (CGNP_WORKER_BIN) is run as a child
+// process, its stdout, stderr and exit status checked. Every test works in a fresh temporary
+// folder that is removed at the end.
+#include <fcntl.h>
+#include <spawn.h>
+#include <stdlib.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <system_error>
+#include <vector>
+
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// --- Files -------------------------------------------------------------------------------
+
+std::string ReadAll(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path.string() + ": cannot open");
+  std::ostringstream content;
+  content << in.rdbuf();
+  return content.str();
+}
+
+void WriteAll(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text;
+  if (!out.flush()) throw std::runtime_error(path.string() + ": cannot write");
+}
+
+std::string Source(const std::string& relative) { return std::string(CGNP_SOURCE_DIR) + "/" + relative; }
+
+std::string Thesis(const std::string& name) { return Source("configs/thesis/" + name + ".xml"); }
+
+const std::string kExample = "configs/examples/cgnp_example.textproto";
+
+// The first half of `text`: a file cut off in the middle.
+std::string FirstHalf(const std::string& text) { return text.substr(0, text.size() / 2); }
+
+// A fresh folder from mkdtemp, removed with everything in it when the object goes.
+class TempDir {
+ public:
+  TempDir() {
+    std::string pattern = (fs::temp_directory_path() / "cgnp_cli_test.XXXXXX").string();
+    if (!::mkdtemp(pattern.data())) throw std::system_error(errno, std::generic_category(), "mkdtemp");
+    path_ = pattern;
+  }
+  ~TempDir() {
+    std::error_code ignored;
+    fs::remove_all(path_, ignored);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+// --- Running the binary ------------------------------------------------------------------
+
+struct Result {
+  int status = -1;  // the exit status; 128 + the signal when a signal ended it
+  std::string out;
+  std::string err;
+};
+
+// Runs `program args...` with stdin from /dev/null and stdout and stderr captured in files
+// under `dir`, and waits for it.
+Result RunCommand(const std::string& program, const std::vector<std::string>& args, const fs::path& dir) {
+  const std::string out_path = (dir / ".stdout").string();
+  const std::string err_path = (dir / ".stderr").string();
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 1, out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, 2, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+
+  std::vector<std::string> words{program};
+  words.insert(words.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& word : words) argv.push_back(word.data());
+  argv.push_back(nullptr);
+
+  pid_t pid = 0;
+  const int error = posix_spawn(&pid, program.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (error != 0) throw std::system_error(error, std::generic_category(), "posix_spawn " + program);
+
+  int wait_status = 0;
+  while (waitpid(pid, &wait_status, 0) < 0)
+    if (errno != EINTR) throw std::system_error(errno, std::generic_category(), "waitpid");
+
+  Result run;
+  if (WIFEXITED(wait_status)) run.status = WEXITSTATUS(wait_status);
+  else if (WIFSIGNALED(wait_status)) run.status = 128 + WTERMSIG(wait_status);
+  run.out = ReadAll(out_path);
+  run.err = ReadAll(err_path);
+  return run;
+}
+
+// --- What a run should look like ----------------------------------------------------------
+
+::testing::AssertionResult Succeeded(const Result& run) {
+  if (run.status != 0 || !run.err.empty())
+    return ::testing::AssertionFailure() << "exit status " << run.status << ", stderr: " << run.err;
+  return ::testing::AssertionSuccess();
+}
+
+// Status 2, nothing on stdout, one line on stderr.
+::testing::AssertionResult FailedCleanly(const Result& run) {
+  if (run.status != 2)
+    return ::testing::AssertionFailure() << "exit status " << run.status << " (want 2), stderr: " << run.err;
+  if (!run.out.empty()) return ::testing::AssertionFailure() << "printed on stdout: " << run.out;
+  if (std::count(run.err.begin(), run.err.end(), '\n') != 1 || run.err.back() != '\n')
+    return ::testing::AssertionFailure() << "stderr is not one message line: " << run.err;
+  return ::testing::AssertionSuccess();
+}
+
+// An input error whose message contains `file` immediately followed by `place` (": nodes[1]",
+// ":2:", or nothing).
+::testing::AssertionResult IsInputError(const Result& run, const std::string& file, const std::string& place = "") {
+  if (auto clean = FailedCleanly(run); !clean) return clean;
+  if (run.err.find(file + place) == std::string::npos)
+    return ::testing::AssertionFailure() << "stderr does not contain '" << file + place << "': " << run.err;
+  return ::testing::AssertionSuccess();
+}
+
+// An input error naming `file` and a line: "file:LINE:".
+::testing::AssertionResult IsInputErrorWithLine(const Result& run, const std::string& file) {
+  if (auto clean = FailedCleanly(run); !clean) return clean;
+  const std::string prefix = file + ":";
+  const auto at = run.err.find(prefix);
+  size_t end = at == std::string::npos ? at : at + prefix.size();
+  while (end != std::string::npos && end < run.err.size() && std::isdigit(static_cast<unsigned char>(run.err[end])))
+    ++end;
+  if (at == std::string::npos || end == at + prefix.size() || end >= run.err.size() || run.err[end] != ':')
+    return ::testing::AssertionFailure() << "stderr does not contain '" << prefix << "LINE:': " << run.err;
+  return ::testing::AssertionSuccess();
+}
+
+::testing::AssertionResult Mentions(const Result& run, const std::string& text) {
+  if (run.err.find(text) == std::string::npos)
+    return ::testing::AssertionFailure() << "stderr does not mention '" << text << "': " << run.err;
+  return ::testing::AssertionSuccess();
+}
+
+// --- Fixtures ----------------------------------------------------------------------------
+
+class CliTest : public ::testing::Test {
+ protected:
+  Result Worker(const std::vector<std::string>& args) { return RunCommand(CGNP_WORKER_BIN, args, dir_.path()); }
+
+  // Writes `text` to `name` in the temporary folder; returns its path.
+  std::string Write(const std::string& name, const std::string& text) {
+    const fs::path path = dir_.path() / name;
+    WriteAll(path, text);
+    return path.string();
+  }
+  std::string TempPath(const std::string& name) const { return (dir_.path() / name).string(); }
+
+  // `describe` of a network written from `text`.
+  Result DescribeText(const std::string& name, const std::string& text) {
+    return Worker({"describe", "--network", Write(name, text)});
+  }
+
+  // `decode` of appendix A with a genome written from `genome`.
+  Result DecodeAppendixA(const std::string& genome_file, const std::string& genome) {
+    return Worker({"decode", "--network", Thesis("appendix_a_target_pursuit"), "--genome", Write(genome_file, genome)});
+  }
+
+  nlohmann::json Describe(const std::string& network) {
+    const Result run = Worker({"describe", "--network", network});
+    EXPECT_TRUE(Succeeded(run));
+    return nlohmann::json::parse(run.out);
+  }
+
+  TempDir dir_;
+};
+
+// Each thesis appendix file, by name: appendix_a_target_pursuit, ...
+class CliThesisFileTest : public CliTest, public ::testing::WithParamInterface<std::string> {
+ protected:
+  std::string Xml() const { return Thesis(GetParam()); }
+
+  // Converts the XML file with --inline to a.textproto in the temporary folder.
+  std::string ConvertedXml() {
+    const std::string a = TempPath("a.textproto");
+    const Result run = Worker({"convert", "--network", Xml(), "--out", a, "--inline"});
+    EXPECT_TRUE(Succeeded(run));
+    EXPECT_EQ(run.out, "");
+    return a;
+  }
+
+  // A trace long enough to pass every layer, with every variable the files read set.
+  Result Trace(const std::string& network) {
+    return Worker({"trace", "--network", network, "--executions", "50",
+                   "--set", "AbsTargetAngle=100", "--set", "TargetAngle=-100", "--set", "TargetDistance=300",
+                   "--set", "LeftGoalInterceptDistance=2000", "--set", "RobotLeftGoalInterceptAbsAngle=90",
+                   "--set", "RobotLeftGoalDistance=200", "--set", "AbsRobotNorthAngle=150"});
+  }
+};
+
+INSTANTIATE_TEST_SUITE_P(Appendices, CliThesisFileTest,
+                         ::testing::Values("appendix_a_target_pursuit", "appendix_b_target_rotation",
+                                           "appendix_c_goal_defending", "appendix_d_goal_keeper"),
+                         [](const auto& info) { return info.param; });
+
+// --- trace -------------------------------------------------------------------------------
+
+TEST_F(CliTest, TraceOfTheExampleMatchesTheThesisTablesByteForByte) {
+  const std::string expected = ReadAll(Source("tests/data/cgnp_example_trace.csv"));
+  ASSERT_EQ(std::count(expected.begin(), expected.end(), '\n'), 37);  // header + 36 rows
+  ASSERT_EQ(expected.find('\r'), std::string::npos);
+  ASSERT_EQ(expected.back(), '\n');
+  ASSERT_EQ(expected.substr(0, expected.find('\n')), "execution,step,action,layer,node,re,time");
+
+  const Result run = Worker({"trace", "--network", Source(kExample), "--executions", "6"});
+  ASSERT_TRUE(Succeeded(run));
+  EXPECT_EQ(run.out, expected);
+}
+
+// --- describe ----------------------------------------------------------------------------
+
+TEST_P(CliThesisFileTest, DescribeSucceedsAndItsCountsMatchItsArrays) {
+  const nlohmann::json json = Describe(Xml());
+  ASSERT_TRUE(json["nodes"].is_array());
+  ASSERT_TRUE(json["genes"].is_array());
+  EXPECT_EQ(json["node_count"], json["nodes"].size());
+  EXPECT_EQ(json["gene_count"], json["genes"].size());
+  ASSERT_TRUE(json["solution_space"].is_string());
+  const std::string space = json["solution_space"];
+  ASSERT_FALSE(space.empty());
+  EXPECT_TRUE(std::all_of(space.begin(), space.end(), [](unsigned char c) { return std::isdigit(c); })) << space;
+  // A number of d digits has a log10 in [d - 1, d).
+  const double log10 = json["solution_space_log10"];
+  EXPECT_GE(log10, static_cast<double>(space.size()) - 1 - 1e-9) << space;
+  EXPECT_LT(log10, static_cast<double>(space.size()) + 1e-9) << space;
+}
+
+TEST_F(CliTest, DescribeOfAppendixACountsThreeNodesThreeGenesAnd724362Genomes) {
+  const nlohmann::json json = Describe(Thesis("appendix_a_target_pursuit"));
+  EXPECT_EQ(json["node_count"], 3);
+  EXPECT_EQ(json["nodes"].size(), 3u);
+  EXPECT_EQ(json["gene_count"], 3);
+  EXPECT_EQ(json["genes"].size(), 3u);
+  EXPECT_EQ(json["solution_space"], "724362");  // 2 comparisons * 181 compares * 2001 speeds
+}
+
+TEST_F(CliTest, DescribeOfAppendixDCountsAll33NestedNodes) {
+  const nlohmann::json json = Describe(Thesis("appendix_d_goal_keeper"));
+  EXPECT_EQ(json["node_count"], 33);
+  EXPECT_EQ(json["nodes"].size(), 33u);
+}
+
+// --- convert -----------------------------------------------------------------------------
+
+TEST_P(CliThesisFileTest, ConvertingTheConvertedFileAgainGivesTheSameBytes) {
+  const std::string a = ConvertedXml();
+  const std::string b = TempPath("b.textproto");
+  ASSERT_TRUE(Succeeded(Worker({"convert", "--network", a, "--out", b})));
+  const std::string text = ReadAll(a);
+  EXPECT_FALSE(text.empty());
+  EXPECT_EQ(ReadAll(b), text);
+}
+
+TEST_P(CliThesisFileTest, ConvertToStdoutPrintsWhatItWritesToAFile) {
+  const std::string a = ConvertedXml();
+  const Result run = Worker({"convert", "--network", Xml(), "--out", "-", "--inline"});
+  ASSERT_TRUE(Succeeded(run));
+  EXPECT_EQ(run.out, ReadAll(a));
+}
+
+TEST_P(CliThesisFileTest, TraceOfTheConvertedFileEqualsTraceOfTheXml) {
+  const Result xml = Trace(Xml());
+  ASSERT_TRUE(Succeeded(xml));
+  EXPECT_EQ(xml.out.substr(0, xml.out.find('\n')), "execution,step,action,layer,node,re,time");
+  EXPECT_GT(std::count(xml.out.begin(), xml.out.end(), '\n'), 50);
+  const Result converted = Trace(ConvertedXml());
+  ASSERT_TRUE(Succeeded(converted));
+  EXPECT_EQ(converted.out, xml.out);
+}
+
+TEST_P(CliThesisFileTest, DescribeOfTheConvertedFileEqualsDescribeOfTheXml) {
+  const Result xml = Worker({"describe", "--network", Xml()});
+  ASSERT_TRUE(Succeeded(xml));
+  const Result converted = Worker({"describe", "--network", ConvertedXml()});
+  ASSERT_TRUE(Succeeded(converted));
+  EXPECT_EQ(converted.out, xml.out);
+}
+
+// --- encode and decode -------------------------------------------------------------------
+
+TEST_P(CliThesisFileTest, EncodePrintsOneLinePerGene) {
+  const Result run = Worker({"encode", "--network", Xml()});
+  ASSERT_TRUE(Succeeded(run));
+  EXPECT_EQ(std::count(run.out.begin(), run.out.end(), '\n'), Describe(Xml())["gene_count"].get<long>());
+}
+
+TEST_P(CliThesisFileTest, DecodeOfTheEncodedGenomeGivesTheConvertedText) {
+  const std::string a = ConvertedXml();
+  const Result encode = Worker({"encode", "--network", a});
+  ASSERT_TRUE(Succeeded(encode));
+  const std::string genome = Write("genome.txt", encode.out);
+  const Result decode = Worker({"decode", "--network", a, "--genome", genome});
+  ASSERT_TRUE(Succeeded(decode));
+  const Result convert = Worker({"convert", "--network", a, "--out", "-", "--inline"});
+  ASSERT_TRUE(Succeeded(convert));
+  EXPECT_EQ(decode.out, convert.out);
+}
+
+// --- Malformed text-format networks ------------------------------------------------------
+
+TEST_F(CliTest, TruncatedTextNetworkIsAnErrorWithItsLine) {
+  const std::string file = Write("truncated.textproto", FirstHalf(ReadAll(Source(kExample))));
+  EXPECT_TRUE(IsInputErrorWithLine(Worker({"trace", "--network", file}), file));
+}
+
+TEST_F(CliTest, UnknownFieldIsAnErrorAtItsLine) {
+  const Result run = DescribeText("unknown_field.textproto",
+                               "name: \"x\"\n"
+                               "no_such_field: 1\n"
+                               "nodes { connections: 0 set_wheels {} }\n");
+  EXPECT_TRUE(IsInputError(run, TempPath("unknown_field.textproto"), ":2:"));
+  EXPECT_TRUE(Mentions(run, "no_such_field"));
+}
+
+TEST_F(CliTest, UnknownIfStatementVariableIsAnErrorAtItsNode) {
+  const Result run = DescribeText("unknown_variable.textproto",
+                               "nodes { connections: 1 set_wheels {} }\n"
+                               "nodes { connections: [0, 1] if_statement { variable: \"NoSuchVariable\" } }\n");
+  EXPECT_TRUE(IsInputError(run, TempPath("unknown_variable.textproto"), ": nodes[1].if_statement.variable"));
+  EXPECT_TRUE(Mentions(run, "NoSuchVariable"));
+}
+
+TEST_F(CliTest, ErrorInANestedNetworkNamesTheNestedPath) {
+  const Result run = DescribeText("nested.textproto",
+                               "nodes { connections: 0 network { inline {\n"
+                               "  nodes { connections: 1 set_wheels {} }\n"
+                               "  nodes { connections: [0, 1] if_statement { variable: \"NoSuchVariable\" } }\n"
+                               "} } }\n");
+  EXPECT_TRUE(IsInputError(run, TempPath("nested.textproto"),
+                           ": nodes[0].network.inline.nodes[1].if_statement.variable"));
+}
+
+TEST_F(CliTest, ConnectionOutOfRangeIsAnErrorAtItsNode) {
+  const Result run = DescribeText("connection.textproto",
+                               "nodes { connections: [1, 2] if_statement { variable: \"TargetAngle\" } }\n"
+                               "nodes { connections: 0 set_wheels {} }\n");
+  EXPECT_TRUE(IsInputError(run, TempPath("connection.textproto"), ": nodes[0].connections[1]"));
+}
+
+TEST_F(CliTest, NodeWithoutTypeIsAnErrorAtItsNode) {
+  const Result run = DescribeText("no_type.textproto",
+                               "nodes { connections: 1 set_wheels {} }\n"
+                               "nodes { name: \"typeless\" connections: 0 }\n");
+  EXPECT_TRUE(IsInputError(run, TempPath("no_type.textproto"), ": nodes[1]: "));
+}
+
+TEST_F(CliTest, NanWheelSpeedIsAnErrorAtItsNode) {
+  const Result run = DescribeText("nan_speed.textproto",
+                               "nodes { connections: 0 set_wheels { speed_left: nan speed_right: 0.5 } }\n");
+  EXPECT_TRUE(IsInputError(run, TempPath("nan_speed.textproto"), ": nodes[0].set_wheels.speed_left"));
+}
+
+std::string NetworkWithTimeCost(const std::string& cost) {
+  return "nodes { connections: 0 time_cost: " + cost + " set_wheels {} }\n";
+}
+
+TEST_F(CliTest, NegativeTimeCostIsAnErrorAtItsNode) {
+  const Result run = DescribeText("negative_cost.textproto", NetworkWithTimeCost("-0.5"));
+  EXPECT_TRUE(IsInputError(run, TempPath("negative_cost.textproto"), ": nodes[0].time_cost"));
+}
+
+TEST_F(CliTest, TimeCostAboveOneIsAnErrorAtItsNode) {
+  const Result run = DescribeText("big_cost.textproto", NetworkWithTimeCost("1.5"));
+  EXPECT_TRUE(IsInputError(run, TempPath("big_cost.textproto"), ": nodes[0].time_cost"));
+}
+
+TEST_F(CliTest, ConvertOfAMalformedNetworkWritesNoOutputFile) {
+  const std::string out = TempPath("out.textproto");
+  const Result run = Worker({"convert", "--network", Write("bad.textproto", NetworkWithTimeCost("1.5")), "--out", out});
+  EXPECT_TRUE(IsInputError(run, TempPath("bad.textproto"), ": nodes[0].time_cost"));
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// --- Malformed thesis XML ----------------------------------------------------------------
+
+TEST_F(CliTest, TruncatedXmlIsAnErrorWithItsLine) {
+  const std::string file = Write("truncated.xml", FirstHalf(ReadAll(Thesis("appendix_a_target_pursuit"))));
+  EXPECT_TRUE(IsInputErrorWithLine(Worker({"describe", "--network", file}), file));
+}
+
+TEST_F(CliTest, UnknownXmlElementIsAnErrorAtItsLine) {
+  std::string xml = ReadAll(Thesis("appendix_a_target_pursuit"));
+  const std::string element = "<GNP_Robot_SetWheels";  // the second node, on line 4
+  ASSERT_NE(xml.find(element), std::string::npos);
+  xml.replace(xml.find(element), element.size(), "<GNP_Robot_NoSuchNode");
+  const Result run = DescribeText("unknown_element.xml", xml);
+  EXPECT_TRUE(IsInputError(run, TempPath("unknown_element.xml"), ":4:"));
+  EXPECT_TRUE(Mentions(run, "GNP_Robot_NoSuchNode"));
+}
+
+// --- Malformed genomes (appendix A: comparison, compare, speed) --------------------------
+
+TEST_F(CliTest, GenomeWithTheWrongGeneCountIsAnErrorNamingTheGenomeFile) {
+  EXPECT_TRUE(IsInputError(DecodeAppendixA("short.genome", "1\n81\n"), TempPath("short.genome")));
+  EXPECT_TRUE(IsInputError(DecodeAppendixA("long.genome", "1\n81\n0.5\n0.5\n"), TempPath("long.genome")));
+}
+
+TEST_F(CliTest, NanGeneIsAnErrorAtItsLine) {
+  EXPECT_TRUE(IsInputError(DecodeAppendixA("nan.genome", "1\nnan\n0.5\n"), TempPath("nan.genome"), ":2:"));
+}
+
+TEST_F(CliTest, GeneOutsideItsAlleleSetIsAnErrorNamingTheGenomeFileAndTheGene) {
+  const Result run = DecodeAppendixA("speed.genome", "1\n81\n2\n");  // speeds lie in [-1, 1]
+  EXPECT_TRUE(IsInputError(run, TempPath("speed.genome")));
+  EXPECT_TRUE(Mentions(run, "nodes[1].speed"));
+}
+
+TEST_F(CliTest, AValidGenomeForAppendixADecodes) {  // the errors above are about the values
+  EXPECT_TRUE(Succeeded(DecodeAppendixA("good.genome", "1, 81 # comment\n-0.25\n")));
+}
+
+// --- Missing files and bad command lines -------------------------------------------------
+
+TEST_F(CliTest, MissingNetworkFileIsAnErrorNamingIt) {
+  const std::string missing = TempPath("no_such_network.textproto");
+  EXPECT_TRUE(IsInputError(Worker({"describe", "--network", missing}), missing));
+}
+
+TEST_F(CliTest, MissingGenomeFileIsAnErrorNamingIt) {
+  const std::string missing = TempPath("no_such.genome");
+  EXPECT_TRUE(IsInputError(
+      Worker({"decode", "--network", Thesis("appendix_a_target_pursuit"), "--genome", missing}), missing));
+}
+
+TEST_F(CliTest, UnknownOptionIsAUsageErrorWithStatus2) {
+  const Result run = Worker({"trace", "--network", Source(kExample), "--no-such-option"});
+  EXPECT_EQ(run.status, 2);
+  EXPECT_EQ(run.out, "");
+  EXPECT_TRUE(Mentions(run, "--no-such-option"));
+}
+
+}  // namespace

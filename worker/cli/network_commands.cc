@@ -80,7 +80,13 @@ void AddNetworkCommands(CLI::App& app, Command& chosen) {
   cmd->callback([network, genome, &chosen] {
     chosen = [network, genome] {
       auto templ = LoadNetwork(*network);
-      auto decoded = Decode(*templ, ParseGenomeText(ReadFile(*genome), *genome));
+      const Genome values = ParseGenomeText(ReadFile(*genome), *genome);
+      std::unique_ptr<Network> decoded;
+      try {
+        decoded = Decode(*templ, values);
+      } catch (const InputError& e) {
+        throw InputError(*genome + ": " + e.what());
+      }
       return Print(NetworkToText(NetworkToProto(*decoded, true)));
     };
   });

@@ -24,7 +24,13 @@ Network BuildNested(const pb::SubNetwork& proto, const BuildContext& ctx) {
                      " nested file references (a cycle?)");
   const std::string path = JoinPath(ctx.base_dir, proto.file());
   BuildContext inner{path, "", DirectoryOf(path), ctx.depth + 1};
-  return *BuildNetwork(ReadNetworkFile(path), inner);
+  pb::Network file_proto;
+  try {
+    file_proto = ReadNetworkFile(path);
+  } catch (const InputError& e) {
+    throw InputError(ctx.Where() + ".network.file: " + e.what());
+  }
+  return *BuildNetwork(file_proto, inner);
 }
 
 }  // namespace
