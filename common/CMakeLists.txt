@@ -1,5 +1,5 @@
 # Protobuf schemas shared by every binary.
-add_library(cgnp_proto STATIC proto/network.proto)
+add_library(cgnp_proto STATIC proto/network.proto proto/scenario.proto)
 protobuf_generate(TARGET cgnp_proto IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR}
                   PROTOC_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR})
 target_include_directories(cgnp_proto PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
@@ -9,8 +9,11 @@ target_link_libraries(cgnp_proto PUBLIC protobuf::libprotobuf)
 add_library(cgnp_util STATIC
   util/big_uint.cc
   util/text_file.cc
+  util/random.cc
+  util/text_proto.cc
 )
 target_include_directories(cgnp_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(cgnp_util PUBLIC protobuf::libprotobuf)
 
 # The CGNP library: nodes, execution, genome, files. No Box2D, no DDS.
 add_library(cgnp STATIC

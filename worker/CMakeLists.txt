@@ -1,7 +1,28 @@
+# The simulated platform and the scenarios: what workers evaluate genomes with.
+add_library(cgnp_sim STATIC
+  sim/field.cc
+  sim/robot.cc
+  sim/ball.cc
+  sim/world.cc
+  sim/sensors.cc
+  scenarios/scenario_config.cc
+  scenarios/objectives.cc
+  scenarios/shots.cc
+  scenarios/shot_player.cc
+  scenarios/target_pursuit.cc
+  scenarios/target_rotation.cc
+  scenarios/goal_defending.cc
+  scenarios/goal_keeper.cc
+  scenarios/evaluation.cc
+)
+target_include_directories(cgnp_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(cgnp_sim PUBLIC cgnp box2d::box2d)
+
 add_executable(cgnp-worker
   main.cc
   cli/network_commands.cc
+  cli/eval_commands.cc
   cli/genome_file.cc
 )
 target_include_directories(cgnp-worker PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cgnp-worker PRIVATE cgnp CLI11::CLI11)
+target_link_libraries(cgnp-worker PRIVATE cgnp_sim CLI11::CLI11)

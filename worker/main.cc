@@ -1,9 +1,10 @@
 // cgnp-worker: evaluates CGNP networks. Subcommands for working with networks by hand
-// (trace, describe, encode, decode, convert).
+// (trace, describe, encode, decode, convert) and for evaluating them (eval).
 #include <iostream>
 
 #include <CLI/CLI.hpp>
 
+#include "cli/eval_commands.h"
 #include "cli/network_commands.h"
 #include "util/input_error.h"
 
@@ -12,6 +13,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   cgnp::Command chosen;
   cgnp::AddNetworkCommands(app, chosen);
+  cgnp::AddEvalCommands(app, chosen);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

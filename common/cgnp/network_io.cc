@@ -2,31 +2,13 @@
 
 #include <cmath>
 
-#include <google/protobuf/io/tokenizer.h>
-#include <google/protobuf/text_format.h>
-
 #include "cgnp/thesis_xml.h"
 #include "util/input_error.h"
 #include "util/text_file.h"
+#include "util/text_proto.h"
 
 namespace cgnp {
 namespace {
-
-// Keeps the first parse error, with its place, for one InputError.
-class FirstErrorCollector : public google::protobuf::io::ErrorCollector {
- public:
-  explicit FirstErrorCollector(std::string file) : file_(std::move(file)) {}
-  void AddError(int line, google::protobuf::io::ColumnNumber column,
-                const std::string& message) override {
-    if (message_.empty())
-      message_ = file_ + ":" + std::to_string(line + 1) + ":" + std::to_string(column + 1) + ": " + message;
-  }
-  const std::string& message() const { return message_; }
-
- private:
-  std::string file_;
-  std::string message_;
-};
 
 Ticks CostTicks(const pb::Node& proto, const NodeType& type, const BuildContext& ctx) {
   const double cost = proto.time_cost() == 0 ? type.default_cost : proto.time_cost();
@@ -89,11 +71,7 @@ std::unique_ptr<Node> BuildNode(const pb::Node& proto, int network_size, const B
 
 pb::Network ParseNetworkText(const std::string& text, const std::string& file) {
   pb::Network proto;
-  google::protobuf::TextFormat::Parser parser;
-  FirstErrorCollector errors(file);
-  parser.RecordErrorsTo(&errors);
-  if (!parser.ParseFromString(text, &proto))
-    throw InputError(errors.message().empty() ? file + ": not a network in text format" : errors.message());
+  ParseTextProto(text, file, &proto);
   return proto;
 }
 
@@ -146,9 +124,7 @@ pb::Network NetworkToProto(const Network& network, bool inline_files) {
 }
 
 std::string NetworkToText(const pb::Network& proto) {
-  std::string text;
-  google::protobuf::TextFormat::PrintToString(proto, &text);
-  return text;
+  return ToTextProto(proto);
 }
 
 }  // namespace cgnp

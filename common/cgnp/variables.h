@@ -39,11 +39,15 @@ AlleleSet DefaultCompareAlleles(VariableId id);
 // "TargetAngle, AbsTargetAngle, ...": for error messages.
 std::string VariableNames();
 
-// Ids of the variables every node reads by name.
+// The registry's ids, in its order (a test holds the two together).
 namespace var {
 inline constexpr VariableId kTargetAngle = 0;
 inline constexpr VariableId kAbsTargetAngle = 1;
 inline constexpr VariableId kTargetDistance = 2;
+inline constexpr VariableId kAbsRobotNorthAngle = 3;
+inline constexpr VariableId kRobotLeftGoalDistance = 4;
+inline constexpr VariableId kLeftGoalInterceptDistance = 5;
+inline constexpr VariableId kRobotLeftGoalInterceptAbsAngle = 6;
 }  // namespace var
 
 }  // namespace cgnp

@@ -6,6 +6,7 @@
 #include <fl/Headers.h>
 
 #include "util/input_error.h"
+#include "util/text_file.h"
 
 namespace cgnp {
 namespace {
@@ -38,8 +39,21 @@ double Speed(const fl::OutputVariable* output) {
 }  // namespace
 
 std::unique_ptr<Node> FuzzyLogic::Build(const pb::Node& node, const BuildContext& ctx) {
-  const std::string where = ctx.Where() + ".fuzzy_logic.fll";
-  std::unique_ptr<fl::Engine> engine = ParseEngine(node.fuzzy_logic().fll(), where);
+  pb::FuzzyLogic proto = node.fuzzy_logic();
+  std::string where = ctx.Where() + ".fuzzy_logic.fll";
+  std::string fll = proto.fll();
+  if (!proto.fll_file().empty()) {
+    if (!fll.empty()) throw InputError(ctx.Where() + ".fuzzy_logic: give fll or fll_file, not both");
+    const std::string path = JoinPath(ctx.base_dir, proto.fll_file());
+    try {
+      fll = ReadFile(path);
+    } catch (const InputError& e) {
+      throw InputError(ctx.Where() + ".fuzzy_logic.fll_file: " + e.what());
+    }
+    where = path;
+    proto.set_fll(fll);
+  }
+  std::unique_ptr<fl::Engine> engine = ParseEngine(fll, where);
   for (const fl::InputVariable* input : engine->inputVariables())
     if (!FindVariable(input->getName()))
       throw InputError(where + ": input '" + input->getName() +
@@ -47,7 +61,7 @@ std::unique_ptr<Node> FuzzyLogic::Build(const pb::Node& node, const BuildContext
   for (const char* name : {"LeftWheel", "RightWheel"})
     if (!engine->hasOutputVariable(name))
       throw InputError(where + ": the engine needs an output variable " + name);
-  return std::unique_ptr<Node>(new FuzzyLogic(node.fuzzy_logic(), std::move(engine)));
+  return std::unique_ptr<Node>(new FuzzyLogic(proto, std::move(engine)));
 }
 
 FuzzyLogic::FuzzyLogic(const pb::FuzzyLogic& proto, std::unique_ptr<fl::Engine> engine)
@@ -64,8 +78,12 @@ FuzzyLogic::~FuzzyLogic() = default;
 
 void FuzzyLogic::BindVariables() {
   inputs_.clear();
-  for (fl::InputVariable* input : engine_->inputVariables())
+  for (fl::InputVariable* input : engine_->inputVariables()) {
+    // A reading beyond the engine's universe counts as its edge, as a saturated sensor
+    // would: the thesis's engine knows distances up to 650 mm on a 2200 mm field.
+    input->setLockValueInRange(true);
     inputs_.emplace_back(input, *FindVariable(input->getName()));
+  }
   left_ = engine_->getOutputVariable("LeftWheel");
   right_ = engine_->getOutputVariable("RightWheel");
 }
@@ -83,6 +101,12 @@ int FuzzyLogic::Execute(ExecutionContext& ctx) {
   return 0;
 }
 
-void FuzzyLogic::WriteType(pb::Node& out, bool) const { *out.mutable_fuzzy_logic() = proto_; }
+void FuzzyLogic::WriteType(pb::Node& out, bool inline_files) const {
+  pb::FuzzyLogic* proto = out.mutable_fuzzy_logic();
+  *proto = proto_;
+  // proto_ holds the text even when it came from a file: write one or the other.
+  if (inline_files) proto->clear_fll_file();
+  else if (!proto_.fll_file().empty()) proto->clear_fll();
+}
 
 }  // namespace cgnp

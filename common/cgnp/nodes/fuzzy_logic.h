@@ -15,9 +15,10 @@ class OutputVariable;
 namespace cgnp {
 
 // Processing: a fuzzylite engine, held as FLL text (kept verbatim, so that saving writes
-// back exactly what was loaded). Each input variable reads the environment variable of the
-// same name; the outputs LeftWheel and RightWheel are the wheel speeds (a speed that is not
-// a number, which no engine with a default should produce, stops the wheel). With
+// back exactly what was loaded), or read from an FLL file next to the network. Each input
+// variable reads the environment variable of the same name, clamped to the input's range;
+// the outputs LeftWheel and RightWheel are the wheel speeds (a speed that is not a number,
+// which no engine with a default should produce, stops the wheel). With
 // mirror_left_targets, for a target on the left (TargetAngle < 0) an input named
 // TargetAngle reads |TargetAngle| and the outputs are swapped, so that an engine that only
 // knows right turns (the thesis's) turns left too. No genes: the engine is used as trained.

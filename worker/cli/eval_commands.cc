@@ -1,0 +1,52 @@
+#include "cli/eval_commands.h"
+
+#include <iostream>
+#include <memory>
+
+#include "cgnp/network_io.h"
+#include "scenarios/evaluation.h"
+#include "scenarios/scenario_config.h"
+#include "util/input_error.h"
+
+namespace cgnp {
+namespace {
+
+struct EvalOptions {
+  std::string network;
+  std::string scenario;
+  std::uint64_t seed = kDefaultSeed;
+  int shots = 0;   // 0: the scenario's own
+};
+
+// The scenario of `options`, with --shots applied.
+pb::Scenario ScenarioOf(const EvalOptions& options) {
+  pb::Scenario scenario = LoadScenario(options.scenario);
+  if (options.shots > 0) {
+    if (scenario.has_goal_defending()) scenario.mutable_goal_defending()->set_shots(options.shots);
+    else if (scenario.has_goal_keeper()) scenario.mutable_goal_keeper()->set_shots(options.shots);
+    else throw InputError(options.scenario + ": --shots: this scenario has no shots");
+  }
+  return scenario;
+}
+
+int RunEval(const EvalOptions& options) {
+  const pb::Scenario scenario = ScenarioOf(options);
+  std::unique_ptr<Network> network = LoadNetwork(options.network);
+  const Evaluation evaluation = Evaluate(network.get(), scenario, options.seed);
+  std::cout << EvaluationToJson(evaluation).dump() << "\n" << std::flush;
+  return 0;
+}
+
+}  // namespace
+
+void AddEvalCommands(CLI::App& app, Command& chosen) {
+  auto eval = std::make_shared<EvalOptions>();
+  CLI::App* cmd = app.add_subcommand("eval", "Evaluate a network in a scenario; prints {fitness, metrics} as JSON");
+  cmd->add_option("--network", eval->network, "Network file (text format or thesis XML)")->required();
+  cmd->add_option("--scenario", eval->scenario, "Scenario file (configs/scenarios/*.textproto)")->required();
+  cmd->add_option("--seed", eval->seed, "Seed of the scenario's random draws (default 0)");
+  cmd->add_option("--shots", eval->shots, "Number of shots (goal scenarios only)")->check(CLI::PositiveNumber);
+  cmd->callback([eval, &chosen] { chosen = [eval] { return RunEval(*eval); }; });
+}
+
+}  // namespace cgnp

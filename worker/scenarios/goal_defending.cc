@@ -1,0 +1,50 @@
+// Goal Defending (thesis Section 7.3): the keeper starts in the middle of the left goal area
+// facing north and is reset, network and all, before every shot. Scored by Eq. 7.3.
+#include <memory>
+
+#include "scenarios/scenario_config.h"
+#include "scenarios/scenario_runs.h"
+#include "scenarios/shot_player.h"
+#include "sim/geometry.h"
+#include "util/random.h"
+
+namespace cgnp {
+
+namespace {
+const sim::Pose kKeeperStart{sim::field::kKeeperLineX, 0, 90};
+}  // namespace
+
+Evaluation RunGoalDefending(const Network* network, const pb::Scenario& scenario, std::uint64_t seed,
+                            EpisodeRecorder* recorder) {
+  const pb::GoalDefending& g = scenario.goal_defending();
+  sim::SoccerWorld world(PlatformOf(scenario));
+  std::unique_ptr<Controller> keeper;
+  if (network) world.AddRobot(kKeeperStart);
+  world.AddBall(0, 0, /*sensor=*/false, 0);
+  if (network) keeper = std::make_unique<Controller>(*network, world, 0, 0);
+  ShotTotals totals;
+  ShotPlayer player(world, keeper.get(), g.shot().time_limit_s(), 0, totals, recorder);
+  for (const Shot& shot : DrawShots(g.shot(), g.shots(), Random::Derive(seed, kShotStream))) {
+    if (keeper) {
+      sim::PlaceRobot(world.robot(0), kKeeperStart);
+      world.SetWheels(0, 0, 0);
+      keeper->Reset();
+    }
+    player.Play(shot);
+    if (recorder) recorder->Cut();
+  }
+  Evaluation e;
+  e.fitness = ScoreGoalDefending(totals);
+  const double iterations = static_cast<double>(std::max(1L, totals.iterations));
+  e.metrics = {{"shots", static_cast<double>(totals.shots)},
+               {"saves", static_cast<double>(totals.saves)},
+               {"goals", static_cast<double>(totals.goals)},
+               {"timeouts", static_cast<double>(totals.timeouts)},
+               {"save_rate", static_cast<double>(totals.saves) / totals.shots},
+               {"saved_distance_sum_mm", totals.saved_distance_sum_mm},
+               {"mean_intercept_distance_mm", totals.intercept_distance_sum_mm / iterations},
+               {"iterations", static_cast<double>(totals.iterations)}};
+  return e;
+}
+
+}  // namespace cgnp
