@@ -22,3 +22,16 @@ target_compile_definitions(cgnp_worker_cli_tests PRIVATE
   CGNP_WORKER_BIN="$<TARGET_FILE:cgnp-worker>")
 add_dependencies(cgnp_worker_cli_tests cgnp-worker)
 gtest_discover_tests(cgnp_worker_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+
+# Unit and scenario tests of the simulated platform (tests/worker mirrors worker/).
+add_executable(cgnp_worker_tests
+  worker/sim_test.cc
+  worker/sensors_test.cc
+  worker/objectives_test.cc
+  worker/scenario_config_test.cc
+  worker/scenarios_test.cc
+)
+target_include_directories(cgnp_worker_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
+target_link_libraries(cgnp_worker_tests PRIVATE cgnp_sim GTest::gtest_main)
+target_compile_definitions(cgnp_worker_tests PRIVATE CGNP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(cgnp_worker_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -23,6 +23,12 @@ add_executable(cgnp-worker
   cli/network_commands.cc
   cli/eval_commands.cc
   cli/genome_file.cc
+  cli/render_command.cc
+  render/episode_recorder.cc
+  render/field_picture.cc
 )
 target_include_directories(cgnp-worker PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cgnp-worker PRIVATE cgnp_sim CLI11::CLI11)
+target_link_libraries(cgnp-worker PRIVATE cgnp_sim CLI11::CLI11 PkgConfig::CAIRO)
+
+# The simulation benchmark (cgnp-sim-bench).
+add_subdirectory(bench)

@@ -1,11 +1,13 @@
 // cgnp-worker: evaluates CGNP networks. Subcommands for working with networks by hand
-// (trace, describe, encode, decode, convert) and for evaluating them (eval).
+// (trace, describe, encode, decode, convert), for evaluating them (eval) and for drawing
+// an episode (render).
 #include <iostream>
 
 #include <CLI/CLI.hpp>
 
 #include "cli/eval_commands.h"
 #include "cli/network_commands.h"
+#include "cli/render_command.h"
 #include "util/input_error.h"
 
 int main(int argc, char** argv) {
@@ -14,6 +16,7 @@ int main(int argc, char** argv) {
   cgnp::Command chosen;
   cgnp::AddNetworkCommands(app, chosen);
   cgnp::AddEvalCommands(app, chosen);
+  cgnp::AddRenderCommand(app, chosen);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -18,19 +18,8 @@ struct EvalOptions {
   int shots = 0;   // 0: the scenario's own
 };
 
-// The scenario of `options`, with --shots applied.
-pb::Scenario ScenarioOf(const EvalOptions& options) {
-  pb::Scenario scenario = LoadScenario(options.scenario);
-  if (options.shots > 0) {
-    if (scenario.has_goal_defending()) scenario.mutable_goal_defending()->set_shots(options.shots);
-    else if (scenario.has_goal_keeper()) scenario.mutable_goal_keeper()->set_shots(options.shots);
-    else throw InputError(options.scenario + ": --shots: this scenario has no shots");
-  }
-  return scenario;
-}
-
 int RunEval(const EvalOptions& options) {
-  const pb::Scenario scenario = ScenarioOf(options);
+  const pb::Scenario scenario = ScenarioOf(options.scenario, options.shots);
   std::unique_ptr<Network> network = LoadNetwork(options.network);
   const Evaluation evaluation = Evaluate(network.get(), scenario, options.seed);
   std::cout << EvaluationToJson(evaluation).dump() << "\n" << std::flush;
@@ -38,6 +27,16 @@ int RunEval(const EvalOptions& options) {
 }
 
 }  // namespace
+
+pb::Scenario ScenarioOf(const std::string& path, int shots) {
+  pb::Scenario scenario = LoadScenario(path);
+  if (shots > 0) {
+    if (scenario.has_goal_defending()) scenario.mutable_goal_defending()->set_shots(shots);
+    else if (scenario.has_goal_keeper()) scenario.mutable_goal_keeper()->set_shots(shots);
+    else throw InputError(path + ": --shots: this scenario has no shots");
+  }
+  return scenario;
+}
 
 void AddEvalCommands(CLI::App& app, Command& chosen) {
   auto eval = std::make_shared<EvalOptions>();

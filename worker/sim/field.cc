@@ -1,5 +1,7 @@
 #include "sim/field.h"
 
+#include <algorithm>
+
 #include "sim/geometry.h"
 
 namespace cgnp::sim {
@@ -9,7 +11,41 @@ Outline Rect(double x0, double y0, double x1, double y1) {
   return Outline{{b2Vec2(x0, y0), b2Vec2(x1, y0), b2Vec2(x1, y1), b2Vec2(x0, y1)}};
 }
 
+// `points` (convex, counter-clockwise) with every edge moved inwards by `distance`.
+std::vector<b2Vec2> Inset(const std::vector<b2Vec2>& points, double distance) {
+  const size_t n = points.size();
+  std::vector<b2Vec2> result;
+  for (size_t i = 0; i < n; ++i) {
+    // The new vertex i is where the moved edges (i-1, i) and (i, i+1) meet.
+    const b2Vec2 prev = points[(i + n - 1) % n], here = points[i], next = points[(i + 1) % n];
+    b2Vec2 e1 = here - prev, e2 = next - here;
+    e1.Normalize();
+    e2.Normalize();
+    const b2Vec2 n1(-e1.y, e1.x), n2(-e2.y, e2.x);   // inward normals of a CCW polygon
+    const b2Vec2 bisector = n1 + n2;
+    const double scale = distance / (1.0 + b2Dot(n1, n2));   // |bisector| projects to 1 + cos
+    result.push_back(here + static_cast<float>(scale) * bisector);
+  }
+  return result;
+}
+
+bool CounterClockwise(const std::vector<b2Vec2>& points) {
+  double area = 0;
+  for (size_t i = 0; i < points.size(); ++i) area += b2Cross(points[i], points[(i + 1) % points.size()]);
+  return area > 0;
+}
+
 }  // namespace
+
+b2PolygonShape ToBox2dPolygon(const Outline& outline) {
+  std::vector<b2Vec2> points;
+  for (const b2Vec2& p : outline.points_mm) points.push_back(ToUnits(p.x, p.y));
+  if (!CounterClockwise(points)) std::reverse(points.begin(), points.end());
+  points = Inset(points, b2_polygonRadius);
+  b2PolygonShape polygon;
+  polygon.Set(points.data(), static_cast<int32>(points.size()));
+  return polygon;
+}
 
 std::vector<Outline> WallShapes() {
   using namespace field;
@@ -40,10 +76,7 @@ b2Body* CreateWalls(b2World& world) {
   def.type = b2_staticBody;
   b2Body* walls = world.CreateBody(&def);
   for (const Outline& shape : WallShapes()) {
-    std::vector<b2Vec2> points;
-    for (const b2Vec2& p : shape.points_mm) points.push_back(ToUnits(p.x, p.y));
-    b2PolygonShape polygon;
-    polygon.Set(points.data(), static_cast<int32>(points.size()));
+    const b2PolygonShape polygon = ToBox2dPolygon(shape);
     b2FixtureDef fixture;
     fixture.shape = &polygon;
     fixture.friction = 0.1f;

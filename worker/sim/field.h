@@ -12,6 +12,11 @@ struct Outline {
   std::vector<b2Vec2> points_mm;   // float is plenty for drawing and for Box2D
 };
 
+// The Box2D polygon whose collision outline is `outline`: converted to Box2D units and
+// inset by Box2D's polygon skin (b2_polygonRadius, 1 mm here), which Box2D adds back around
+// every polygon, so that contact happens at the drawn outline. `outline` must be convex.
+b2PolygonShape ToBox2dPolygon(const Outline& outline);
+
 // The twelve static shapes of the wall (thesis Figure 5.3): four border rectangles (north,
 // south, and behind each goal), four rectangles forming the goals' sides and the end walls
 // above and below them, and four corner triangles. In millimetres.

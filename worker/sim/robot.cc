@@ -47,10 +47,7 @@ b2Body* CreateRobot(b2World& world, const Pose& pose, const PlatformSettings& pl
   def.angle = HeadingRadians(pose.heading_deg);
   b2Body* body = world.CreateBody(&def);
   for (const Outline& shape : RobotShapes()) {
-    std::vector<b2Vec2> points;
-    for (const b2Vec2& q : shape.points_mm) points.push_back(ToUnits(q.x, q.y));
-    b2PolygonShape polygon;
-    polygon.Set(points.data(), static_cast<int32>(points.size()));
+    const b2PolygonShape polygon = ToBox2dPolygon(shape);
     b2FixtureDef fixture;
     fixture.shape = &polygon;
     fixture.density = 1.0f;

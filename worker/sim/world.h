@@ -32,6 +32,7 @@ class SoccerWorld {
   b2Body& ball(int i) { return *balls_[i]; }
   const b2Body& ball(int i) const { return *balls_[i]; }
   int robot_count() const { return static_cast<int>(robots_.size()); }
+  int ball_count() const { return static_cast<int>(balls_.size()); }
 
   // The wheel command robot `i` drives with from now on.
   void SetWheels(int i, double left, double right);

@@ -1,0 +1,108 @@
+// The scenarios with the reference controllers: measured behaviour, held with thresholds a
+// broken physics or a flipped sign would miss (figures in the README, "Simulation").
+#include <gtest/gtest.h>
+
+#include <thread>
+
+#include "cgnp/network_io.h"
+#include "scenarios/evaluation.h"
+#include "scenarios/scenario_config.h"
+#include "scenarios/shots.h"
+
+namespace cgnp {
+namespace {
+
+std::string SourcePath(const std::string& relative) { return std::string(CGNP_SOURCE_DIR) + "/" + relative; }
+
+pb::Scenario Scenario(const std::string& name, int shots = 0) {
+  pb::Scenario s = LoadScenario(SourcePath("configs/scenarios/" + name + ".textproto"));
+  if (shots && s.has_goal_defending()) s.mutable_goal_defending()->set_shots(shots);
+  if (shots && s.has_goal_keeper()) s.mutable_goal_keeper()->set_shots(shots);
+  return s;
+}
+
+Evaluation Eval(const std::string& network, const pb::Scenario& scenario, std::uint64_t seed = kDefaultSeed) {
+  return Evaluate(LoadNetwork(SourcePath(network)).get(), scenario, seed);
+}
+
+TEST(ScenariosTest, WithNoKeeperEveryShotIsAGoal) {
+  const Evaluation e = Evaluate(nullptr, Scenario("goal_defending", 300), 7);
+  EXPECT_EQ(e.metrics.at("goals"), 300);
+}
+
+TEST(ScenariosTest, PongKeeperSavesWhatAStillKeeperCannot) {
+  const pb::Scenario shots = Scenario("goal_defending", 300);
+  const Evaluation still = Eval("configs/networks/still_keeper.textproto", shots);
+  const Evaluation pong = Eval("configs/networks/pong_keeper.textproto", shots);
+  // Measured on the default 1000 shots: the still keeper saves 48.2% (it covers 75 of the
+  // mouth's 400 mm, and shots aim at the middle as often as at the posts), Pong 100%.
+  EXPECT_LT(still.metrics.at("save_rate"), 0.55);
+  EXPECT_GT(pong.metrics.at("save_rate"), 0.97);
+  EXPECT_GT(pong.fitness, still.fitness);
+}
+
+TEST(ScenariosTest, FuzzyEngineAloneReachesTheBallFromMostStarts) {
+  const Evaluation fuzzy = Eval("configs/networks/fuzzy_pursuit.textproto", Scenario("target_pursuit"));
+  EXPECT_GT(fuzzy.metrics.at("reached_share"), 0.5);    // measured 0.625: not when it starts facing away
+  const Evaluation cgnp = Eval("configs/thesis/appendix_a_target_pursuit.xml", Scenario("target_pursuit"));
+  EXPECT_GT(cgnp.metrics.at("reached_share"), 0.95);    // measured 1.0: it spins towards the ball first
+  EXPECT_GT(cgnp.fitness, fuzzy.fitness);                // as in Section 7.1.4
+}
+
+TEST(ScenariosTest, AppendixBTurnsRobotsToFaceTheBall) {
+  const Evaluation b = Eval("configs/thesis/appendix_b_target_rotation.xml", Scenario("target_rotation"));
+  EXPECT_LT(b.metrics.at("final_abs_angle_deg_mean"), 5.0);   // measured 1.3 degrees
+  const Evaluation still = Eval("configs/networks/still_keeper.textproto", Scenario("target_rotation"));
+  EXPECT_GT(still.metrics.at("final_abs_angle_deg_mean"), 60.0);   // random headings: about 90
+  EXPECT_GT(b.fitness, 4 * still.fitness);
+}
+
+TEST(ScenariosTest, KeeperScenarioDisplacesAndCountsRecoveries) {
+  const Evaluation e = Eval("configs/networks/pong_keeper.textproto", Scenario("goal_keeper", 200), 3);
+  EXPECT_GT(e.metrics.at("displacements"), 0);
+  EXPECT_LE(e.metrics.at("recoveries"), e.metrics.at("displacements"));
+  EXPECT_EQ(e.metrics.at("saves") + e.metrics.at("goals") + e.metrics.at("timeouts"), 200);
+  EXPECT_GT(e.metrics.at("time_in_front_s"), 0);
+}
+
+TEST(ScenariosTest, EvaluationIsAPureFunction) {
+  const pb::Scenario scenario = Scenario("goal_defending", 100);
+  auto network = LoadNetwork(SourcePath("configs/thesis/appendix_c_goal_defending.xml"));
+  const Evaluation first = Evaluate(network.get(), scenario, 11);
+  Evaluation in_threads[2];
+  std::thread a([&] { in_threads[0] = Evaluate(network.get(), scenario, 11); });
+  std::thread b([&] { in_threads[1] = Evaluate(network.get(), scenario, 11); });
+  a.join();
+  b.join();
+  for (const Evaluation& other : in_threads) {
+    EXPECT_EQ(other.fitness, first.fitness);
+    EXPECT_EQ(other.metrics, first.metrics);
+  }
+}
+
+TEST(ScenariosTest, SeedsChooseTheShots) {
+  const pb::ShotDistribution d = Scenario("goal_defending").goal_defending().shot();
+  const auto a = DrawShots(d, 50, 1), b = DrawShots(d, 50, 1), c = DrawShots(d, 50, 2);
+  for (int i = 0; i < 50; ++i) {
+    EXPECT_EQ(a[i].x, b[i].x);
+    EXPECT_EQ(a[i].vy, b[i].vy);
+    EXPECT_NE(a[i].x, c[i].x);
+    EXPECT_GE(a[i].x, -1100 + 400);
+    EXPECT_LE(a[i].x, -1100 + 1500);
+    EXPECT_LT(a[i].vx, 0);
+  }
+  const pb::Scenario scenario = Scenario("goal_defending", 100);
+  EXPECT_NE(Eval("configs/networks/still_keeper.textproto", scenario, 1).metrics,
+            Eval("configs/networks/still_keeper.textproto", scenario, 2).metrics);
+}
+
+TEST(ScenariosTest, OtherPursuitSeedsJitterTheStarts) {
+  const pb::Scenario scenario = Scenario("target_pursuit");
+  const Evaluation grid = Eval("configs/thesis/appendix_a_target_pursuit.xml", scenario, 0);
+  const Evaluation held_out = Eval("configs/thesis/appendix_a_target_pursuit.xml", scenario, 5);
+  EXPECT_NE(grid.fitness, held_out.fitness);
+  EXPECT_EQ(held_out.metrics.at("runs"), 480);
+}
+
+}  // namespace
+}  // namespace cgnp

@@ -1,0 +1,75 @@
+// The environment variables a robot sees (README, "Environment variables").
+#include "sim/sensors.h"
+
+#include <gtest/gtest.h>
+
+#include "sim/geometry.h"
+
+namespace cgnp::sim {
+namespace {
+
+using sensing::AngleTo;
+using sensing::Interception;
+using sensing::NormalizeDegrees;
+
+TEST(SensorsTest, RegistryOrderMatchesTheIds) {
+  EXPECT_EQ(Variable(var::kTargetAngle).name, "TargetAngle");
+  EXPECT_EQ(Variable(var::kAbsTargetAngle).name, "AbsTargetAngle");
+  EXPECT_EQ(Variable(var::kTargetDistance).name, "TargetDistance");
+  EXPECT_EQ(Variable(var::kAbsRobotNorthAngle).name, "AbsRobotNorthAngle");
+  EXPECT_EQ(Variable(var::kRobotLeftGoalDistance).name, "RobotLeftGoalDistance");
+  EXPECT_EQ(Variable(var::kLeftGoalInterceptDistance).name, "LeftGoalInterceptDistance");
+  EXPECT_EQ(Variable(var::kRobotLeftGoalInterceptAbsAngle).name, "RobotLeftGoalInterceptAbsAngle");
+}
+
+TEST(SensorsTest, AnglesAreNormalisedToTheHalfOpenCircle) {
+  EXPECT_EQ(NormalizeDegrees(180), 180);
+  EXPECT_EQ(NormalizeDegrees(-180), 180);
+  EXPECT_EQ(NormalizeDegrees(540), 180);
+  EXPECT_EQ(NormalizeDegrees(-90), -90);
+  EXPECT_EQ(NormalizeDegrees(270), -90);
+}
+
+TEST(SensorsTest, TargetAngleIsPositiveForATargetOnTheRight) {
+  const Pose facing_north{0, 0, 90};
+  EXPECT_NEAR(AngleTo(facing_north, Point{100, 0}), 90, 1e-9);    // east is on the right
+  EXPECT_NEAR(AngleTo(facing_north, Point{-100, 0}), -90, 1e-9);
+  EXPECT_NEAR(AngleTo(facing_north, Point{0, 100}), 0, 1e-9);
+  EXPECT_NEAR(AngleTo(facing_north, Point{0, -100}), 180, 1e-9);
+  EXPECT_NEAR(AngleTo(Pose{0, 0, 0}, Point{100, -100}), 45, 1e-9);
+}
+
+TEST(SensorsTest, InterceptionFollowsTheBallsPath) {
+  // Heading for the line: where the path crosses it.
+  const Point crossing = Interception(Point{0, 0}, Point{-1000, -100});
+  EXPECT_DOUBLE_EQ(crossing.x, field::kKeeperLineX);
+  EXPECT_NEAR(crossing.y, -0.1 * (0 - field::kKeeperLineX), 1e-9);
+  // Beyond the line's ends: clamped to them.
+  EXPECT_DOUBLE_EQ(Interception(Point{0, 0}, Point{-1000, 1000}).y, field::kKeeperLineHalfLength);
+  // Moving away: level with the ball.
+  EXPECT_DOUBLE_EQ(Interception(Point{0, 50}, Point{1000, 500}).y, 50);
+}
+
+TEST(SensorsTest, RobotEnvironmentReadsTheWorld) {
+  SoccerWorld world(PlatformSettings{});
+  world.AddRobot(Pose{field::kKeeperLineX + 100, 0, 90});
+  world.AddBall(field::kKeeperLineX + 100 + 300, 400, true, 0);
+  const RobotEnvironment env(world, 0, 0);
+  EXPECT_NEAR(env.Read(var::kTargetDistance, pb::TARGET_BALL), 500, 1e-3);
+  EXPECT_NEAR(env.Read(var::kTargetAngle, pb::TARGET_BALL), 36.8699, 1e-3);   // atan(300/400)
+  EXPECT_NEAR(env.Read(var::kAbsRobotNorthAngle, pb::TARGET_BALL), 0, 1e-3);
+  EXPECT_NEAR(env.Read(var::kRobotLeftGoalDistance, pb::TARGET_BALL), 100, 1e-3);
+  // Re-bound targets: the keeper line is straight to the robot's left, north straight ahead.
+  EXPECT_NEAR(env.Read(var::kTargetAngle, pb::TARGET_KEEPER_LINE), -90, 1e-3);
+  EXPECT_NEAR(env.Read(var::kTargetDistance, pb::TARGET_KEEPER_LINE), 100, 1e-3);
+  EXPECT_NEAR(env.Read(var::kTargetAngle, pb::TARGET_NORTH), 0, 1e-3);
+  EXPECT_NEAR(env.Read(var::kTargetDistance, pb::TARGET_NORTH), field::kHalfWidth, 1e-3);
+  // A still ball: the interception point is level with it, clamped to the line.
+  EXPECT_NEAR(env.Read(var::kLeftGoalInterceptDistance, pb::TARGET_BALL), std::hypot(100.0, 200.0), 1e-3);
+  // The point (line x, 200) is 100 mm west and 200 mm north: atan(100/200) to the left.
+  EXPECT_NEAR(env.Read(var::kRobotLeftGoalInterceptAbsAngle, pb::TARGET_BALL),
+              std::atan2(100.0, 200.0) * 180 / M_PI, 1e-3);
+}
+
+}  // namespace
+}  // namespace cgnp::sim

@@ -1,0 +1,651 @@
+// cgnp-sim-bench: how fast the four scenarios simulate, and what the networks, environment
+// variables and objectives cost on top of bare Box2D.
+//
+// For each scenario (its default config in configs/scenarios/, its reference network, seed
+// kDefaultSeed) two benchmarks run:
+//
+//   Full/<Scenario>  cgnp::Evaluate(network, scenario, kDefaultSeed): everything an
+//                    evaluation does (world set-up, network copies and executions, sensor
+//                    reads, objective bookkeeping, Box2D).
+//   Bare/<Scenario>  the same SoccerWorld set-ups stepped the same number of times with no
+//                    network, no sensor read and no objective: the same robots at the same
+//                    starts, the same balls (sensor or not) at the same places, every robot
+//                    spinning in place with the fixed wheel command (0.5, -0.5). Where the
+//                    scenario changes the world between steps, the bare run makes the same
+//                    changes at the same steps: it disables each pursuit robot after the
+//                    step in which the full run disabled it (its touch), places the keeper
+//                    and the ball for every shot (cgnp::DrawShots, sim::PlaceBall), holds
+//                    the ball through the keeper scenario's displacement grace and ends
+//                    every shot after exactly as many steps as the full run's shot took.
+//                    Those step counts come from one full evaluation recorded before
+//                    timing (an EpisodeRecorder); the bare timing excludes that recording.
+//
+// What is counted, per evaluation:
+//   world_steps  SoccerWorld::Step calls (one b2World::Step each, with the per-body friction
+//                and drive);
+//   robot_steps  robots advanced by those steps: in the pursuit, each robot counts from the
+//                first step until (and including) the step of its touch, after which it is
+//                disabled (its own track's step count); in the rotation, robots x steps; in
+//                the goal scenarios one keeper, so robot_steps = world_steps = the
+//                evaluation's `iterations` metric (shots plus displacement holds).
+// Full and bare runs of a scenario count exactly the same steps (checked), so the ratio of
+// their times per evaluation is the ratio of their times per step. Counters are rates over
+// CPU time (benchmark::Counter::kIsRate); "s/robot_step" is the inverse rate.
+//
+// After Google Benchmark's own output the program prints a table of both runs per scenario
+// and the overhead full/bare - 1 from this run's measurements (CPU time per evaluation), and
+// the evaluations per second of the 1000-shot Goal Defending scenario with the Pong keeper.
+//
+// Without --benchmark_min_time the program uses 0.3 s per benchmark (a whole run takes
+// well under a minute on two cores); pass any Google Benchmark flag to change it, e.g.
+// --benchmark_filter=GoalDefending, --benchmark_repetitions=3.
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+
+#include "cgnp/network_io.h"
+#include "scenarios/evaluation.h"
+#include "scenarios/scenario_config.h"
+#include "scenarios/shots.h"
+#include "sim/ball.h"
+#include "sim/geometry.h"
+#include "sim/robot.h"
+#include "sim/sensors.h"
+#include "sim/world.h"
+#include "util/random.h"
+
+#ifndef CGNP_SOURCE_DIR
+#error "CGNP_SOURCE_DIR must name the source tree (configs/ is read from it)"
+#endif
+
+namespace cgnp {
+namespace {
+
+// The fixed command of every bare robot: spin in place (it stays where it was placed).
+constexpr double kBareLeft = 0.5, kBareRight = -0.5;
+// Starts reconstructed here must agree with the full run's first recorded frame this closely
+// (mm; one step from rest moves a robot at most ~2 mm).
+constexpr double kStartTolerance = 5;
+constexpr const char* kDefaultMinTime = "0.3";
+
+enum class Kind { kPursuit, kRotation, kDefending, kKeeper };
+
+struct ScenarioInfo {
+  Kind kind;
+  const char* bench_name;      // Full/<bench_name>, Bare/<bench_name>
+  const char* table_name;
+  const char* scenario_file;   // relative to the source tree
+  const char* network_file;
+};
+
+constexpr ScenarioInfo kScenarios[] = {
+    {Kind::kPursuit, "TargetPursuit", "target_pursuit", "configs/scenarios/target_pursuit.textproto",
+     "configs/thesis/appendix_a_target_pursuit.xml"},
+    {Kind::kRotation, "TargetRotation", "target_rotation", "configs/scenarios/target_rotation.textproto",
+     "configs/networks/appendix_b_rotation.textproto"},
+    {Kind::kDefending, "GoalDefending", "goal_defending", "configs/scenarios/goal_defending.textproto",
+     "configs/networks/pong_keeper.textproto"},
+    {Kind::kKeeper, "GoalKeeper", "goal_keeper", "configs/scenarios/goal_keeper.textproto",
+     "configs/networks/pong_keeper.textproto"},
+};
+
+std::string SourcePath(const char* relative) { return std::string(CGNP_SOURCE_DIR) + "/" + relative; }
+
+// ---- Recording the full run ---------------------------------------------------------------
+
+// One stretch between recorder Cuts (a pursuit test; the whole rotation).
+struct Segment {
+  long frames = 0;
+  std::vector<long> enabled_frames;     // per robot: frames in which it was enabled
+  std::vector<sim::Pose> first_poses;   // robots after the first step
+  std::vector<sim::Point> balls;        // balls after the first step
+};
+
+// Goal scenarios: what the shot logic reads after each step.
+struct GoalFrame {
+  sim::Point ball;
+  sim::Pose robot;
+  bool touched;
+};
+
+class ScheduleRecorder : public EpisodeRecorder {
+ public:
+  // `ball_per_robot`: every robot has its own ball (the pursuit), else there is one ball.
+  ScheduleRecorder(bool goal_frames, bool ball_per_robot)
+      : goal_frames_(goal_frames), ball_per_robot_(ball_per_robot) {}
+
+  void Frame(const sim::SoccerWorld& world) override {
+    Segment& s = current_;
+    if (s.frames == 0) {
+      s.enabled_frames.assign(world.robot_count(), 0);
+      for (int i = 0; i < world.robot_count(); ++i) s.first_poses.push_back(sim::PoseOf(world.robot(i)));
+      const int balls = ball_per_robot_ ? world.robot_count() : 1;
+      for (int i = 0; i < balls; ++i) {
+        const b2Vec2 p = world.ball(i).GetPosition();
+        s.balls.push_back({sim::ToMm(p.x), sim::ToMm(p.y)});
+      }
+    }
+    ++s.frames;
+    for (int i = 0; i < world.robot_count(); ++i)
+      if (world.robot(i).IsEnabled()) ++s.enabled_frames[i];
+    if (goal_frames_) {
+      const b2Vec2 p = world.ball(0).GetPosition();
+      frames.push_back(GoalFrame{{sim::ToMm(p.x), sim::ToMm(p.y)}, sim::PoseOf(world.robot(0)), world.touched(0)});
+    }
+  }
+  void Cut() override {
+    if (current_.frames > 0) segments.push_back(std::move(current_));
+    current_ = Segment{};
+  }
+  void Finish() { Cut(); }
+
+  std::vector<Segment> segments;
+  std::vector<GoalFrame> frames;
+
+ private:
+  bool goal_frames_;
+  bool ball_per_robot_;
+  Segment current_;
+};
+
+void Require(bool ok, const std::string& what) {
+  if (!ok) throw std::runtime_error("bare set-up does not match the full run: " + what);
+}
+
+double Distance(const sim::Point& a, double x, double y) { return std::hypot(a.x - x, a.y - y); }
+
+double Metric(const Evaluation& e, const char* name) {
+  const auto it = e.metrics.find(name);
+  if (it == e.metrics.end()) throw std::runtime_error(std::string("evaluation has no metric ") + name);
+  return it->second;
+}
+
+// ---- The bare worlds ----------------------------------------------------------------------
+
+// A pursuit test: robot i starts at starts[i] with its sensor ball at `ball`, and is disabled
+// after step disable_after[i] (1-based; == steps: never).
+struct PursuitTest {
+  std::vector<sim::Pose> starts;
+  sim::Point ball;
+  long steps = 0;
+  std::vector<std::vector<int>> disable_at;   // per step: robots disabled after it
+};
+
+// A goal shot: optional hold (the keeper displaced to `displaced`, the ball kept still for
+// `hold_steps`), then `play_steps` steps of the shot.
+struct BareShot {
+  Shot shot;
+  long hold_steps = 0;
+  sim::Pose displaced;
+  long play_steps = 0;
+};
+
+struct Case {
+  const ScenarioInfo* info = nullptr;
+  pb::Scenario scenario;
+  std::unique_ptr<Network> network;
+  sim::PlatformSettings platform;
+  Evaluation reference;
+  long world_steps = 0;
+  long robot_steps = 0;
+  // Bare set-ups.
+  std::vector<PursuitTest> pursuit;
+  std::vector<sim::Pose> rotation_starts;
+  sim::Pose keeper_start;
+  std::vector<BareShot> shots;
+};
+
+// The pursuit's starts for seed kDefaultSeed (no jitter), as target_pursuit.cc makes them.
+std::vector<sim::Pose> PursuitStarts(const pb::TargetPursuit& p, const sim::Point& ball) {
+  constexpr double kMinStartDistance = 150;
+  std::vector<sim::Pose> starts;
+  const double dx = 2 * sim::field::kHalfLength / p.columns(), dy = 2 * sim::field::kHalfWidth / p.rows();
+  for (int c = 0; c < p.columns(); ++c)
+    for (int r = 0; r < p.rows(); ++r)
+      for (int h = 0; h < p.headings(); ++h) {
+        sim::Pose pose{-sim::field::kHalfLength + (c + 0.5) * dx, -sim::field::kHalfWidth + (r + 0.5) * dy,
+                       h * 360.0 / p.headings()};
+        const double d = std::hypot(pose.x_mm - ball.x, pose.y_mm - ball.y);
+        if (d < kMinStartDistance) {
+          const double ux = d > 0 ? (pose.x_mm - ball.x) / d : 1.0, uy = d > 0 ? (pose.y_mm - ball.y) / d : 0.0;
+          pose.x_mm = ball.x + ux * kMinStartDistance;
+          pose.y_mm = ball.y + uy * kMinStartDistance;
+        }
+        starts.push_back(pose);
+      }
+  return starts;
+}
+
+// The left quarter of the field, as goal_keeper.cc draws keeper starts and displacements.
+sim::Pose LeftQuarterPose(Random& random) {
+  using namespace sim::field;
+  const double margin = sim::robot::kHalfSize * M_SQRT2;
+  return sim::Pose{random.Uniform(-kHalfLength + margin, -kHalfLength / 2),
+                   random.Uniform(-kHalfWidth + margin, kHalfWidth - margin), random.Uniform(0, 360)};
+}
+
+bool BallInGoal(const sim::Point& ball) {
+  return ball.x < -sim::field::kHalfLength - sim::ball::kRadius && std::fabs(ball.y) < sim::field::kGoalHalfMouth;
+}
+
+void BuildPursuit(Case& c, const ScheduleRecorder& rec) {
+  static constexpr sim::Point kBallPositions[5] = {{0, 0}, {-550, -450}, {550, 450}, {-550, 450}, {550, -450}};
+  const pb::TargetPursuit& p = c.scenario.target_pursuit();
+  Require(static_cast<int>(rec.segments.size()) == p.ball_positions(), "number of pursuit tests");
+  for (int test = 0; test < p.ball_positions(); ++test) {
+    const Segment& s = rec.segments[test];
+    PursuitTest t;
+    t.ball = kBallPositions[test];
+    t.starts = PursuitStarts(p, t.ball);
+    t.steps = s.frames;
+    Require(t.starts.size() == s.first_poses.size(), "robots per pursuit test");
+    t.disable_at.assign(t.steps + 1, {});
+    for (size_t i = 0; i < t.starts.size(); ++i) {
+      Require(Distance({s.first_poses[i].x_mm, s.first_poses[i].y_mm}, t.starts[i].x_mm, t.starts[i].y_mm) <
+                  kStartTolerance, "pursuit start of robot " + std::to_string(i));
+      Require(Distance(s.balls[i], t.ball.x, t.ball.y) < 1e-3, "pursuit ball position");
+      Require(s.enabled_frames[i] >= 1 && s.enabled_frames[i] <= t.steps, "pursuit robot track");
+      if (s.enabled_frames[i] < t.steps) t.disable_at[s.enabled_frames[i]].push_back(static_cast<int>(i));
+      c.robot_steps += s.enabled_frames[i];
+    }
+    c.world_steps += t.steps;
+    c.pursuit.push_back(std::move(t));
+  }
+  Require(static_cast<double>(c.robot_steps) > 0 &&
+              Metric(c.reference, "runs") == static_cast<double>(p.ball_positions() * c.pursuit[0].starts.size()),
+          "pursuit runs");
+}
+
+void BuildRotation(Case& c, const ScheduleRecorder& rec) {
+  const pb::TargetRotation& r = c.scenario.target_rotation();
+  Require(rec.segments.size() == 1, "one rotation run");
+  const Segment& s = rec.segments[0];
+  // As target_rotation.cc draws them: uniform, at least 100 mm from the walls and 200 mm
+  // from the ball at the centre.
+  Random random(Random::Derive(kDefaultSeed, 0));
+  for (int i = 0; i < r.robots(); ++i) {
+    using namespace sim::field;
+    for (;;) {
+      const sim::Pose pose{random.Uniform(-kHalfLength + 100, kHalfLength - 100),
+                           random.Uniform(-kHalfWidth + 100, kHalfWidth - 100), random.Uniform(0, 360)};
+      if (std::hypot(pose.x_mm, pose.y_mm) >= 200) {
+        c.rotation_starts.push_back(pose);
+        break;
+      }
+    }
+  }
+  Require(static_cast<int>(s.first_poses.size()) == r.robots(), "rotation robots");
+  for (int i = 0; i < r.robots(); ++i)
+    Require(Distance({s.first_poses[i].x_mm, s.first_poses[i].y_mm}, c.rotation_starts[i].x_mm,
+                     c.rotation_starts[i].y_mm) < kStartTolerance, "rotation start of robot " + std::to_string(i));
+  Require(s.frames == std::lround(r.time_limit_s() / sim::kStepSeconds), "rotation steps");
+  c.world_steps = s.frames;
+  c.robot_steps = s.frames * r.robots();
+}
+
+// Splits the recorded frames into shots as ShotPlayer ends them: a save at the first frame
+// with a touch, a goal at the first frame with the whole ball in the goal, a time-out at the
+// limit; a displaced keeper's shot starts with `grace` hold frames.
+void BuildShots(Case& c, const ScheduleRecorder& rec, const pb::ShotDistribution& dist, int count,
+                const std::vector<std::optional<sim::Pose>>& displaced, long grace) {
+  const long limit = std::lround(dist.time_limit_s() / sim::kStepSeconds);
+  const std::vector<Shot> shots = DrawShots(dist, count, Random::Derive(kDefaultSeed, kShotStream));
+  const std::vector<GoalFrame>& frames = rec.frames;
+  size_t f = 0;
+  long saves = 0, goals = 0, timeouts = 0, holds = 0;
+  for (int k = 0; k < count; ++k) {
+    BareShot b;
+    b.shot = shots[k];
+    if (displaced[k]) {
+      Require(f < frames.size(), "frames for a hold");
+      const GoalFrame& first = frames[f];
+      Require(Distance(first.ball, b.shot.x, b.shot.y) < kStartTolerance, "ball held at the shot's start");
+      Require(Distance({first.robot.x_mm, first.robot.y_mm}, displaced[k]->x_mm, displaced[k]->y_mm) <
+                  kStartTolerance, "displaced keeper pose of shot " + std::to_string(k));
+      b.hold_steps = grace;
+      b.displaced = *displaced[k];
+      f += grace;
+      ++holds;
+    }
+    for (;;) {
+      Require(f < frames.size(), "frames for shot " + std::to_string(k));
+      const GoalFrame& g = frames[f++];
+      ++b.play_steps;
+      if (g.touched) { ++saves; break; }
+      if (BallInGoal(g.ball)) { ++goals; break; }
+      if (b.play_steps == limit) { ++timeouts; break; }
+    }
+    c.shots.push_back(b);
+  }
+  Require(f == frames.size(), "every frame belongs to a shot");
+  Require(Metric(c.reference, "iterations") == static_cast<double>(frames.size()), "iterations");
+  Require(Metric(c.reference, "saves") == saves && Metric(c.reference, "goals") == goals &&
+              Metric(c.reference, "timeouts") == timeouts, "shot outcomes");
+  if (c.reference.metrics.count("displacements")) Require(Metric(c.reference, "displacements") == holds, "displacements");
+  c.world_steps = c.robot_steps = static_cast<long>(frames.size());
+}
+
+void BuildDefending(Case& c, const ScheduleRecorder& rec) {
+  const pb::GoalDefending& g = c.scenario.goal_defending();
+  c.keeper_start = sim::Pose{sim::field::kKeeperLineX, 0, 90};
+  BuildShots(c, rec, g.shot(), g.shots(), std::vector<std::optional<sim::Pose>>(g.shots()), 0);
+  Require(static_cast<int>(rec.segments.size()) == g.shots(), "one recorder segment per shot");
+  for (int k = 0; k < g.shots(); ++k) Require(rec.segments[k].frames == c.shots[k].play_steps, "shot length");
+}
+
+void BuildKeeper(Case& c, const ScheduleRecorder& rec) {
+  const pb::GoalKeeper& g = c.scenario.goal_keeper();
+  // As goal_keeper.cc draws them (streams 2 and 3 of the seed).
+  Random start_random(Random::Derive(kDefaultSeed, 2));
+  Random displacement_random(Random::Derive(kDefaultSeed, 3));
+  c.keeper_start = LeftQuarterPose(start_random);
+  Require(!rec.frames.empty() && Distance({rec.frames[0].robot.x_mm, rec.frames[0].robot.y_mm}, c.keeper_start.x_mm,
+                                          c.keeper_start.y_mm) < kStartTolerance, "keeper start");
+  std::vector<std::optional<sim::Pose>> displaced(g.shots());
+  for (int k = 0; k < g.shots(); ++k) {
+    if (g.displacement_probability() > 0 && displacement_random.Chance(g.displacement_probability())) {
+      for (;;) {
+        const sim::Pose pose = LeftQuarterPose(displacement_random);
+        const sim::Point on_line = sim::sensing::NearestKeeperLinePoint(sim::Point{pose.x_mm, pose.y_mm});
+        if (std::hypot(pose.x_mm - on_line.x, pose.y_mm - on_line.y) >= 300) {
+          displaced[k] = pose;
+          break;
+        }
+      }
+    }
+  }
+  BuildShots(c, rec, g.shot(), g.shots(), displaced, std::lround(g.displacement_grace_s() / sim::kStepSeconds));
+}
+
+Case MakeCase(const ScenarioInfo& info) {
+  Case c;
+  c.info = &info;
+  c.scenario = LoadScenario(SourcePath(info.scenario_file));
+  c.network = LoadNetwork(SourcePath(info.network_file));
+  c.platform = PlatformOf(c.scenario);
+  const bool goal = info.kind == Kind::kDefending || info.kind == Kind::kKeeper;
+  ScheduleRecorder rec(goal, /*ball_per_robot=*/info.kind == Kind::kPursuit);
+  c.reference = Evaluate(c.network.get(), c.scenario, kDefaultSeed, &rec);
+  rec.Finish();
+  switch (info.kind) {
+    case Kind::kPursuit: BuildPursuit(c, rec); break;
+    case Kind::kRotation: BuildRotation(c, rec); break;
+    case Kind::kDefending: BuildDefending(c, rec); break;
+    case Kind::kKeeper: BuildKeeper(c, rec); break;
+  }
+  return c;
+}
+
+// Built on first use (the recording evaluation is not timed) and kept for the whole run.
+const Case& GetCase(const ScenarioInfo& info) {
+  static std::map<const ScenarioInfo*, std::unique_ptr<Case>> cases;
+  auto& slot = cases[&info];
+  if (!slot) slot = std::make_unique<Case>(MakeCase(info));
+  return *slot;
+}
+
+// The bare runs: world set-up and stepping only. Each returns the steps it made (checked).
+long BarePursuit(const Case& c) {
+  long steps = 0;
+  for (const PursuitTest& t : c.pursuit) {
+    sim::SoccerWorld world(c.platform);
+    for (const sim::Pose& start : t.starts) {
+      const int i = world.AddRobot(start);
+      world.AddBall(t.ball.x, t.ball.y, /*sensor=*/true, i);
+      world.SetWheels(i, kBareLeft, kBareRight);
+    }
+    for (long s = 1; s <= t.steps; ++s) {
+      world.Step();
+      for (int i : t.disable_at[s]) world.robot(i).SetEnabled(false);
+    }
+    steps += t.steps;
+  }
+  return steps;
+}
+
+long BareRotation(const Case& c) {
+  sim::SoccerWorld world(c.platform);
+  world.AddBall(0, 0, /*sensor=*/true, 0);
+  for (const sim::Pose& start : c.rotation_starts) world.SetWheels(world.AddRobot(start), kBareLeft, kBareRight);
+  for (long s = 0; s < c.world_steps; ++s) world.Step();
+  return c.world_steps;
+}
+
+long BareGoal(const Case& c, bool reset_keeper) {
+  sim::SoccerWorld world(c.platform);
+  world.AddRobot(c.keeper_start);
+  world.AddBall(0, 0, /*sensor=*/false, 0);
+  world.SetWheels(0, kBareLeft, kBareRight);
+  long steps = 0;
+  for (const BareShot& b : c.shots) {
+    if (reset_keeper) sim::PlaceRobot(world.robot(0), c.keeper_start);
+    if (b.hold_steps > 0) sim::PlaceRobot(world.robot(0), b.displaced);
+    for (long i = 0; i < b.hold_steps; ++i) {
+      sim::PlaceBall(world.ball(0), b.shot.x, b.shot.y, 0, 0);
+      world.Step();
+    }
+    sim::PlaceBall(world.ball(0), b.shot.x, b.shot.y, b.shot.vx, b.shot.vy);
+    for (long i = 0; i < b.play_steps; ++i) world.Step();
+    steps += b.hold_steps + b.play_steps;
+  }
+  return steps;
+}
+
+long RunBare(const Case& c) {
+  switch (c.info->kind) {
+    case Kind::kPursuit: return BarePursuit(c);
+    case Kind::kRotation: return BareRotation(c);
+    case Kind::kDefending: return BareGoal(c, /*reset_keeper=*/true);
+    case Kind::kKeeper: return BareGoal(c, /*reset_keeper=*/false);
+  }
+  return 0;
+}
+
+// ---- Benchmarks ---------------------------------------------------------------------------
+
+void SetCounters(benchmark::State& state, const Case& c, bool full) {
+  const double n = static_cast<double>(state.iterations());
+  state.counters["robot_steps"] = benchmark::Counter(n * c.robot_steps, benchmark::Counter::kIsRate);
+  state.counters["world_steps"] = benchmark::Counter(n * c.world_steps, benchmark::Counter::kIsRate);
+  state.counters["s/robot_step"] =
+      benchmark::Counter(n * c.robot_steps, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  if (full) state.counters["evals"] = benchmark::Counter(n, benchmark::Counter::kIsRate);
+  state.SetLabel("robot_steps/eval=" + std::to_string(c.robot_steps) +
+                 " world_steps/eval=" + std::to_string(c.world_steps));
+}
+
+void BM_Full(benchmark::State& state, const ScenarioInfo* info) {
+  const Case* c = nullptr;
+  try {
+    c = &GetCase(*info);
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    for (auto _ : state) {}
+    return;
+  }
+  double fitness = 0;
+  for (auto _ : state) {
+    const Evaluation e = Evaluate(c->network.get(), c->scenario, kDefaultSeed);
+    fitness = e.fitness;
+    benchmark::DoNotOptimize(fitness);
+  }
+  if (fitness != c->reference.fitness) state.SkipWithError("the evaluation is not deterministic");
+  SetCounters(state, *c, /*full=*/true);
+}
+
+void BM_Bare(benchmark::State& state, const ScenarioInfo* info) {
+  const Case* c = nullptr;
+  try {
+    c = &GetCase(*info);
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    for (auto _ : state) {}
+    return;
+  }
+  long steps = 0;
+  for (auto _ : state) {
+    steps = RunBare(*c);
+    benchmark::DoNotOptimize(steps);
+  }
+  if (steps != c->world_steps) state.SkipWithError("the bare run made a different number of steps");
+  SetCounters(state, *c, /*full=*/false);
+}
+
+// ---- Reporting ----------------------------------------------------------------------------
+
+// Passes every run on to the normal reporter and keeps the CPU time per evaluation of each
+// benchmark (the mean over repetitions, when there are repetitions).
+class CollectingReporter : public benchmark::BenchmarkReporter {
+ public:
+  explicit CollectingReporter(std::unique_ptr<benchmark::BenchmarkReporter> inner) : inner_(std::move(inner)) {}
+
+  bool ReportContext(const Context& context) override {
+    inner_->SetOutputStream(&GetOutputStream());
+    inner_->SetErrorStream(&GetErrorStream());
+    return inner_->ReportContext(context);
+  }
+  void ReportRuns(const std::vector<Run>& runs) override {
+    inner_->ReportRuns(runs);
+    for (const Run& run : runs) {
+      if (run.error_occurred) continue;
+      const std::string name = run.run_name.function_name;
+      Result& r = results_[name];
+      const double seconds_per_eval = run.cpu_accumulated_time / static_cast<double>(run.iterations);
+      if (run.run_type == Run::RT_Aggregate) {
+        if (run.aggregate_name == "mean") r.mean = seconds_per_eval, r.has_mean = true;
+      } else {
+        r.sum += seconds_per_eval;
+        ++r.count;
+      }
+    }
+  }
+  void Finalize() override { inner_->Finalize(); }
+
+  // CPU seconds per evaluation, or a negative number when the benchmark did not run.
+  double SecondsPerEval(const std::string& name) const {
+    const auto it = results_.find(name);
+    if (it == results_.end()) return -1;
+    if (it->second.has_mean) return it->second.mean;
+    return it->second.count ? it->second.sum / it->second.count : -1;
+  }
+
+ private:
+  struct Result {
+    double mean = 0, sum = 0;
+    bool has_mean = false;
+    int count = 0;
+  };
+  std::unique_ptr<benchmark::BenchmarkReporter> inner_;
+  std::map<std::string, Result> results_;
+};
+
+void PrintSummary(const CollectingReporter& reporter, std::FILE* out) {
+  constexpr double kTarget = 0.25;
+  bool header = false;
+  std::string overheads;
+  for (const ScenarioInfo& info : kScenarios) {
+    const double full = reporter.SecondsPerEval(std::string("Full/") + info.bench_name);
+    const double bare = reporter.SecondsPerEval(std::string("Bare/") + info.bench_name);
+    if (full <= 0 || bare <= 0) continue;
+    const Case& c = GetCase(info);   // built already: both benchmarks ran
+    if (!header) {
+      std::fprintf(out,
+                   "\nSimulation cost per scenario (this run, CPU time; full = cgnp::Evaluate, bare = the same "
+                   "worlds and steps without networks, sensor reads or objectives)\n"
+                   "%-16s %12s %12s %14s %14s %12s %12s %10s\n",
+                   "scenario", "robot_steps", "world_steps", "full robot-st/s", "bare robot-st/s", "full ns/r-st",
+                   "bare ns/r-st", "full/bare");
+      header = true;
+    }
+    const double rs = static_cast<double>(c.robot_steps);
+    std::fprintf(out, "%-16s %12ld %12ld %14.0f %14.0f %12.1f %12.1f %10.3f\n", info.table_name, c.robot_steps,
+                 c.world_steps, rs / full, rs / bare, full / rs * 1e9, bare / rs * 1e9, full / bare);
+    char line[256];
+    const double overhead = full / bare - 1;
+    std::snprintf(line, sizeof line,
+                  "  %-16s overhead of networks, variables and objectives over bare Box2D: %+.1f%%  (target <= "
+                  "%.0f%%: %s)\n",
+                  info.table_name, 100 * overhead, 100 * kTarget, overhead <= kTarget ? "ok" : "ABOVE");
+    overheads += line;
+  }
+  if (header) std::fprintf(out, "\n%s", overheads.c_str());
+  const double defending = reporter.SecondsPerEval("Full/GoalDefending");
+  if (defending > 0) {
+    const Case& c = GetCase(kScenarios[2]);
+    std::fprintf(out, "\nGoal Defending, %d shots, pong keeper: %.2f evaluations/s (%.1f ms per evaluation)\n",
+                 c.scenario.goal_defending().shots(), 1 / defending, 1e3 * defending);
+  }
+}
+
+bool HasFlag(int argc, char** argv, const char* flag) {
+  const size_t n = std::strlen(flag);
+  for (int i = 1; i < argc; ++i)
+    if (std::strncmp(argv[i], flag, n) == 0 && (argv[i][n] == '=' || argv[i][n] == '\0')) return true;
+  return false;
+}
+
+std::string FlagValue(int argc, char** argv, const char* flag) {
+  const size_t n = std::strlen(flag);
+  std::string value;
+  for (int i = 1; i < argc; ++i)
+    if (std::strncmp(argv[i], flag, n) == 0 && argv[i][n] == '=') value = argv[i] + n + 1;
+  return value;
+}
+
+}  // namespace
+}  // namespace cgnp
+
+int main(int argc, char** argv) {
+  using namespace cgnp;
+  // A default minimum time per benchmark unless one is given (a per-benchmark MinTime would
+  // override the command line).
+  std::vector<char*> args(argv, argv + argc);
+  std::string min_time = std::string("--benchmark_min_time=") + kDefaultMinTime;
+  if (!HasFlag(argc, argv, "--benchmark_min_time")) args.insert(args.begin() + 1, min_time.data());
+  int n = static_cast<int>(args.size());
+  args.push_back(nullptr);
+  benchmark::Initialize(&n, args.data());
+  if (benchmark::ReportUnrecognizedArguments(n, args.data())) return 1;
+
+  for (const ScenarioInfo& info : kScenarios) {
+    benchmark::RegisterBenchmark((std::string("Full/") + info.bench_name).c_str(), BM_Full, &info)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark((std::string("Bare/") + info.bench_name).c_str(), BM_Bare, &info)
+        ->Unit(benchmark::kMillisecond);
+  }
+
+  // The normal reporter, as --benchmark_format chooses it; the summary goes to stdout after
+  // console output, to stderr after JSON or CSV (which stay parseable).
+  const std::string format = FlagValue(n, args.data(), "--benchmark_format");
+  std::unique_ptr<benchmark::BenchmarkReporter> inner;
+  if (format == "json") {
+    inner = std::make_unique<benchmark::JSONReporter>();
+  } else if (format == "csv") {
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wdeprecated-declarations"   // deprecated, still supported
+    inner = std::make_unique<benchmark::CSVReporter>();
+#pragma GCC diagnostic pop
+  } else {
+    const bool color = isatty(STDOUT_FILENO) && !HasFlag(argc, argv, "--benchmark_color=false");
+    inner = std::make_unique<benchmark::ConsoleReporter>(color ? benchmark::ConsoleReporter::OO_Color
+                                                               : benchmark::ConsoleReporter::OO_None);
+  }
+  CollectingReporter reporter(std::move(inner));
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  std::fflush(stdout);
+  PrintSummary(reporter, format == "json" || format == "csv" ? stderr : stdout);
+  benchmark::Shutdown();
+  return 0;
+}
