@@ -30,6 +30,7 @@ find_package(benchmark REQUIRED)    # benchmark::benchmark
 find_package(CLI11 REQUIRED)        # CLI11::CLI11
 find_package(pugixml REQUIRED)      # pugixml::pugixml
 find_package(nlohmann_json REQUIRED)
+find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FUZZYLITE REQUIRED IMPORTED_TARGET fuzzylite)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)

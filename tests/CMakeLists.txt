@@ -23,6 +23,15 @@ target_compile_definitions(cgnp_worker_cli_tests PRIVATE
 add_dependencies(cgnp_worker_cli_tests cgnp-worker)
 gtest_discover_tests(cgnp_worker_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
+# Tests of `cgnp-worker render`: the pictures it writes, read back (SVG as XML, PNG header).
+add_executable(cgnp_worker_render_tests worker/render_test.cc)
+target_link_libraries(cgnp_worker_render_tests PRIVATE GTest::gtest_main pugixml::pugixml)
+target_compile_definitions(cgnp_worker_render_tests PRIVATE
+  CGNP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  CGNP_WORKER_BIN="$<TARGET_FILE:cgnp-worker>")
+add_dependencies(cgnp_worker_render_tests cgnp-worker)
+gtest_discover_tests(cgnp_worker_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+
 # Unit and scenario tests of the simulated platform (tests/worker mirrors worker/).
 add_executable(cgnp_worker_tests
   worker/sim_test.cc

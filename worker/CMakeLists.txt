@@ -14,6 +14,7 @@ add_library(cgnp_sim STATIC
   scenarios/goal_defending.cc
   scenarios/goal_keeper.cc
   scenarios/evaluation.cc
+  service/run_evaluator.cc
 )
 target_include_directories(cgnp_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cgnp_sim PUBLIC cgnp box2d::box2d)

@@ -2,23 +2,33 @@
 // variables and objectives cost on top of bare Box2D.
 //
 // For each scenario (its default config in configs/scenarios/, its reference network, seed
-// kDefaultSeed) two benchmarks run:
+// kDefaultSeed) three benchmarks run:
 //
-//   Full/<Scenario>  cgnp::Evaluate(network, scenario, kDefaultSeed): everything an
-//                    evaluation does (world set-up, network copies and executions, sensor
-//                    reads, objective bookkeeping, Box2D).
-//   Bare/<Scenario>  the same SoccerWorld set-ups stepped the same number of times with no
-//                    network, no sensor read and no objective: the same robots at the same
-//                    starts, the same balls (sensor or not) at the same places, every robot
-//                    spinning in place with the fixed wheel command (0.5, -0.5). Where the
-//                    scenario changes the world between steps, the bare run makes the same
-//                    changes at the same steps: it disables each pursuit robot after the
-//                    step in which the full run disabled it (its touch), places the keeper
-//                    and the ball for every shot (cgnp::DrawShots, sim::PlaceBall), holds
-//                    the ball through the keeper scenario's displacement grace and ends
-//                    every shot after exactly as many steps as the full run's shot took.
-//                    Those step counts come from one full evaluation recorded before
-//                    timing (an EpisodeRecorder); the bare timing excludes that recording.
+//   Full/<Scenario>      cgnp::Evaluate(network, scenario, kDefaultSeed): everything an
+//                        evaluation does (world set-up, network copies and executions, sensor
+//                        reads, objective bookkeeping, Box2D).
+//   Bare/<Scenario>      the same SoccerWorld set-ups stepped the same number of times with no
+//                        network, no sensor read and no objective: the same robots at the same
+//                        starts, the same balls (sensor or not) at the same places, and every
+//                        robot driven by the wheel commands its network gave in the full run,
+//                        replayed from memory (SetWheels before each step). Where the scenario
+//                        changes the world between steps, the bare run makes the same change
+//                        at the same step: it disables each pursuit robot after the step of
+//                        its touch, places the keeper and the ball for every shot
+//                        (cgnp::DrawShots, sim::PlaceBall), holds the ball through the keeper
+//                        scenario's displacement grace and ends every shot after exactly as
+//                        many steps as the full run's shot took. So it does the very same
+//                        physics work: before timing, one replay is checked to end every test
+//                        and shot with the bodies exactly (bit for bit) where the full run
+//                        left them. This is the reference of the overhead table.
+//   BareSpin/<Scenario>  the same, but every robot spins in place with the fixed command
+//                        (0.5, -0.5) instead of replaying. For information only: Box2D's cost
+//                        depends on how the bodies move (a spinning robot's 11 fixtures leave
+//                        their broad-phase boxes every step, a robot at rest costs little), so
+//                        a fixed command does not do the same physics work as the networks.
+//
+// The schedules (steps per test and shot, touches, commands) come from one full evaluation
+// recorded through an EpisodeRecorder before timing (SoccerWorld::wheels reads the commands).
 //
 // What is counted, per evaluation:
 //   world_steps  SoccerWorld::Step calls (one b2World::Step each, with the per-body friction
@@ -32,7 +42,7 @@
 // their times per evaluation is the ratio of their times per step. Counters are rates over
 // CPU time (benchmark::Counter::kIsRate); "s/robot_step" is the inverse rate.
 //
-// After Google Benchmark's own output the program prints a table of both runs per scenario
+// After Google Benchmark's own output the program prints a table of the runs per scenario
 // and the overhead full/bare - 1 from this run's measurements (CPU time per evaluation), and
 // the evaluations per second of the 1000-shot Goal Defending scenario with the Pong keeper.
 //
@@ -73,8 +83,8 @@
 namespace cgnp {
 namespace {
 
-// The fixed command of every bare robot: spin in place (it stays where it was placed).
-constexpr double kBareLeft = 0.5, kBareRight = -0.5;
+// The fixed command of the BareSpin robots: spin in place (a robot stays where it was placed).
+constexpr double kSpinLeft = 0.5, kSpinRight = -0.5;
 // Starts reconstructed here must agree with the full run's first recorded frame this closely
 // (mm; one step from rest moves a robot at most ~2 mm).
 constexpr double kStartTolerance = 5;
@@ -105,12 +115,17 @@ std::string SourcePath(const char* relative) { return std::string(CGNP_SOURCE_DI
 
 // ---- Recording the full run ---------------------------------------------------------------
 
-// One stretch between recorder Cuts (a pursuit test; the whole rotation).
+using Wheels = std::pair<double, double>;
+
+// One stretch between recorder Cuts (a pursuit test; the whole rotation; a goal shot).
 struct Segment {
   long frames = 0;
+  int robots = 0;
   std::vector<long> enabled_frames;     // per robot: frames in which it was enabled
   std::vector<sim::Pose> first_poses;   // robots after the first step
   std::vector<sim::Point> balls;        // balls after the first step
+  std::vector<Wheels> wheels;           // [frame * robots + robot]: the command of each step
+  std::vector<b2Transform> last;        // every body (robots, then balls) after the last step
 };
 
 // Goal scenarios: what the shot logic reads after each step.
@@ -120,6 +135,13 @@ struct GoalFrame {
   bool touched;
 };
 
+// Everything a body's motion is: where it is and how it moves, as Box2D holds it.
+b2Transform State(const b2Body& body) { return body.GetTransform(); }
+
+bool Same(const b2Transform& a, const b2Transform& b) {
+  return a.p.x == b.p.x && a.p.y == b.p.y && a.q.s == b.q.s && a.q.c == b.q.c;
+}
+
 class ScheduleRecorder : public EpisodeRecorder {
  public:
   // `ball_per_robot`: every robot has its own ball (the pursuit), else there is one ball.
@@ -128,18 +150,24 @@ class ScheduleRecorder : public EpisodeRecorder {
 
   void Frame(const sim::SoccerWorld& world) override {
     Segment& s = current_;
+    const int balls = ball_per_robot_ ? world.robot_count() : 1;
     if (s.frames == 0) {
+      s.robots = world.robot_count();
       s.enabled_frames.assign(world.robot_count(), 0);
       for (int i = 0; i < world.robot_count(); ++i) s.first_poses.push_back(sim::PoseOf(world.robot(i)));
-      const int balls = ball_per_robot_ ? world.robot_count() : 1;
       for (int i = 0; i < balls; ++i) {
         const b2Vec2 p = world.ball(i).GetPosition();
         s.balls.push_back({sim::ToMm(p.x), sim::ToMm(p.y)});
       }
     }
     ++s.frames;
-    for (int i = 0; i < world.robot_count(); ++i)
+    for (int i = 0; i < world.robot_count(); ++i) {
       if (world.robot(i).IsEnabled()) ++s.enabled_frames[i];
+      s.wheels.push_back(world.wheels(i));
+    }
+    s.last.clear();
+    for (int i = 0; i < world.robot_count(); ++i) s.last.push_back(State(world.robot(i)));
+    for (int i = 0; i < balls; ++i) s.last.push_back(State(world.ball(i)));
     if (goal_frames_) {
       const b2Vec2 p = world.ball(0).GetPosition();
       frames.push_back(GoalFrame{{sim::ToMm(p.x), sim::ToMm(p.y)}, sim::PoseOf(world.robot(0)), world.touched(0)});
@@ -175,12 +203,13 @@ double Metric(const Evaluation& e, const char* name) {
 // ---- The bare worlds ----------------------------------------------------------------------
 
 // A pursuit test: robot i starts at starts[i] with its sensor ball at `ball`, and is disabled
-// after step disable_after[i] (1-based; == steps: never).
+// after the steps listed in disable_at (1-based).
 struct PursuitTest {
   std::vector<sim::Pose> starts;
   sim::Point ball;
   long steps = 0;
   std::vector<std::vector<int>> disable_at;   // per step: robots disabled after it
+  std::vector<Wheels> wheels;                 // [step * robots + robot]
 };
 
 // A goal shot: optional hold (the keeper displaced to `displaced`, the ball kept still for
@@ -203,8 +232,12 @@ struct Case {
   // Bare set-ups.
   std::vector<PursuitTest> pursuit;
   std::vector<sim::Pose> rotation_starts;
+  std::vector<Wheels> rotation_wheels;     // [step * robots + robot]
   sim::Pose keeper_start;
   std::vector<BareShot> shots;
+  std::vector<Wheels> keeper_wheels;       // per step, shots and holds in order
+  // The full run's bodies at the end of every test or shot (bare replays must match).
+  std::vector<std::vector<b2Transform>> ends;
 };
 
 // The pursuit's starts for seed kDefaultSeed (no jitter), as target_pursuit.cc makes them.
@@ -240,12 +273,12 @@ bool BallInGoal(const sim::Point& ball) {
   return ball.x < -sim::field::kHalfLength - sim::ball::kRadius && std::fabs(ball.y) < sim::field::kGoalHalfMouth;
 }
 
-void BuildPursuit(Case& c, const ScheduleRecorder& rec) {
+void BuildPursuit(Case& c, ScheduleRecorder& rec) {
   static constexpr sim::Point kBallPositions[5] = {{0, 0}, {-550, -450}, {550, 450}, {-550, 450}, {550, -450}};
   const pb::TargetPursuit& p = c.scenario.target_pursuit();
   Require(static_cast<int>(rec.segments.size()) == p.ball_positions(), "number of pursuit tests");
   for (int test = 0; test < p.ball_positions(); ++test) {
-    const Segment& s = rec.segments[test];
+    Segment& s = rec.segments[test];
     PursuitTest t;
     t.ball = kBallPositions[test];
     t.starts = PursuitStarts(p, t.ball);
@@ -260,18 +293,19 @@ void BuildPursuit(Case& c, const ScheduleRecorder& rec) {
       if (s.enabled_frames[i] < t.steps) t.disable_at[s.enabled_frames[i]].push_back(static_cast<int>(i));
       c.robot_steps += s.enabled_frames[i];
     }
+    t.wheels = std::move(s.wheels);
+    c.ends.push_back(s.last);
     c.world_steps += t.steps;
     c.pursuit.push_back(std::move(t));
   }
-  Require(static_cast<double>(c.robot_steps) > 0 &&
-              Metric(c.reference, "runs") == static_cast<double>(p.ball_positions() * c.pursuit[0].starts.size()),
+  Require(Metric(c.reference, "runs") == static_cast<double>(p.ball_positions() * c.pursuit[0].starts.size()),
           "pursuit runs");
 }
 
-void BuildRotation(Case& c, const ScheduleRecorder& rec) {
+void BuildRotation(Case& c, ScheduleRecorder& rec) {
   const pb::TargetRotation& r = c.scenario.target_rotation();
   Require(rec.segments.size() == 1, "one rotation run");
-  const Segment& s = rec.segments[0];
+  Segment& s = rec.segments[0];
   // As target_rotation.cc draws them: uniform, at least 100 mm from the walls and 200 mm
   // from the ball at the centre.
   Random random(Random::Derive(kDefaultSeed, 0));
@@ -293,13 +327,16 @@ void BuildRotation(Case& c, const ScheduleRecorder& rec) {
   Require(s.frames == std::lround(r.time_limit_s() / sim::kStepSeconds), "rotation steps");
   c.world_steps = s.frames;
   c.robot_steps = s.frames * r.robots();
+  c.rotation_wheels = std::move(s.wheels);
+  c.ends.push_back(s.last);
 }
 
 // Splits the recorded frames into shots as ShotPlayer ends them: a save at the first frame
 // with a touch, a goal at the first frame with the whole ball in the goal, a time-out at the
-// limit; a displaced keeper's shot starts with `grace` hold frames.
-void BuildShots(Case& c, const ScheduleRecorder& rec, const pb::ShotDistribution& dist, int count,
-                const std::vector<std::optional<sim::Pose>>& displaced, long grace) {
+// limit; a displaced keeper's shot starts with `grace` hold frames. `cuts`: the recorder
+// cuts after every shot (Goal Defending), so its segments are the shots.
+void BuildShots(Case& c, ScheduleRecorder& rec, const pb::ShotDistribution& dist, int count,
+                const std::vector<std::optional<sim::Pose>>& displaced, long grace, bool cuts) {
   const long limit = std::lround(dist.time_limit_s() / sim::kStepSeconds);
   const std::vector<Shot> shots = DrawShots(dist, count, Random::Derive(kDefaultSeed, kShotStream));
   const std::vector<GoalFrame>& frames = rec.frames;
@@ -335,17 +372,28 @@ void BuildShots(Case& c, const ScheduleRecorder& rec, const pb::ShotDistribution
               Metric(c.reference, "timeouts") == timeouts, "shot outcomes");
   if (c.reference.metrics.count("displacements")) Require(Metric(c.reference, "displacements") == holds, "displacements");
   c.world_steps = c.robot_steps = static_cast<long>(frames.size());
+  // The commands in step order, and the bodies at the end of every shot.
+  for (Segment& s : rec.segments) c.keeper_wheels.insert(c.keeper_wheels.end(), s.wheels.begin(), s.wheels.end());
+  Require(static_cast<long>(c.keeper_wheels.size()) == c.world_steps, "one command per step");
+  if (cuts) {
+    Require(static_cast<int>(rec.segments.size()) == count, "one recorder segment per shot");
+    for (int k = 0; k < count; ++k) {
+      Require(rec.segments[k].frames == c.shots[k].play_steps, "shot length");
+      c.ends.push_back(rec.segments[k].last);
+    }
+  } else {
+    Require(rec.segments.size() == 1, "one recorder segment");
+    c.ends.push_back(rec.segments[0].last);
+  }
 }
 
-void BuildDefending(Case& c, const ScheduleRecorder& rec) {
+void BuildDefending(Case& c, ScheduleRecorder& rec) {
   const pb::GoalDefending& g = c.scenario.goal_defending();
   c.keeper_start = sim::Pose{sim::field::kKeeperLineX, 0, 90};
-  BuildShots(c, rec, g.shot(), g.shots(), std::vector<std::optional<sim::Pose>>(g.shots()), 0);
-  Require(static_cast<int>(rec.segments.size()) == g.shots(), "one recorder segment per shot");
-  for (int k = 0; k < g.shots(); ++k) Require(rec.segments[k].frames == c.shots[k].play_steps, "shot length");
+  BuildShots(c, rec, g.shot(), g.shots(), std::vector<std::optional<sim::Pose>>(g.shots()), 0, /*cuts=*/true);
 }
 
-void BuildKeeper(Case& c, const ScheduleRecorder& rec) {
+void BuildKeeper(Case& c, ScheduleRecorder& rec) {
   const pb::GoalKeeper& g = c.scenario.goal_keeper();
   // As goal_keeper.cc draws them (streams 2 and 3 of the seed).
   Random start_random(Random::Derive(kDefaultSeed, 2));
@@ -366,7 +414,108 @@ void BuildKeeper(Case& c, const ScheduleRecorder& rec) {
       }
     }
   }
-  BuildShots(c, rec, g.shot(), g.shots(), displaced, std::lround(g.displacement_grace_s() / sim::kStepSeconds));
+  BuildShots(c, rec, g.shot(), g.shots(), displaced, std::lround(g.displacement_grace_s() / sim::kStepSeconds),
+             /*cuts=*/false);
+}
+
+// How the bare robots are driven.
+enum class Drive { kReplay, kSpin };
+
+// Called with the world at the end of every test or shot (null while timing).
+using EndCheck = std::function<void(const sim::SoccerWorld&, int balls)>;
+
+// The bare runs: world set-up and stepping only. Each returns the steps it made (checked).
+long BarePursuit(const Case& c, Drive drive, const EndCheck* check) {
+  long steps = 0;
+  for (const PursuitTest& t : c.pursuit) {
+    sim::SoccerWorld world(c.platform);
+    for (const sim::Pose& start : t.starts) {
+      const int i = world.AddRobot(start);
+      world.AddBall(t.ball.x, t.ball.y, /*sensor=*/true, i);
+      world.SetWheels(i, kSpinLeft, kSpinRight);
+    }
+    const int robots = world.robot_count();
+    const Wheels* wheels = t.wheels.data();
+    for (long s = 1; s <= t.steps; ++s) {
+      if (drive == Drive::kReplay)
+        for (int i = 0; i < robots; ++i, ++wheels) world.SetWheels(i, wheels->first, wheels->second);
+      world.Step();
+      for (int i : t.disable_at[s]) world.robot(i).SetEnabled(false);
+    }
+    steps += t.steps;
+    if (check) (*check)(world, robots);
+  }
+  return steps;
+}
+
+long BareRotation(const Case& c, Drive drive, const EndCheck* check) {
+  sim::SoccerWorld world(c.platform);
+  world.AddBall(0, 0, /*sensor=*/true, 0);
+  for (const sim::Pose& start : c.rotation_starts) world.SetWheels(world.AddRobot(start), kSpinLeft, kSpinRight);
+  const int robots = world.robot_count();
+  const Wheels* wheels = c.rotation_wheels.data();
+  for (long s = 0; s < c.world_steps; ++s) {
+    if (drive == Drive::kReplay)
+      for (int i = 0; i < robots; ++i, ++wheels) world.SetWheels(i, wheels->first, wheels->second);
+    world.Step();
+  }
+  if (check) (*check)(world, 1);
+  return c.world_steps;
+}
+
+long BareGoal(const Case& c, Drive drive, const EndCheck* check, bool reset_keeper) {
+  sim::SoccerWorld world(c.platform);
+  world.AddRobot(c.keeper_start);
+  world.AddBall(0, 0, /*sensor=*/false, 0);
+  world.SetWheels(0, kSpinLeft, kSpinRight);
+  const Wheels* wheels = c.keeper_wheels.data();
+  long steps = 0;
+  for (const BareShot& b : c.shots) {
+    if (reset_keeper) sim::PlaceRobot(world.robot(0), c.keeper_start);
+    if (b.hold_steps > 0) sim::PlaceRobot(world.robot(0), b.displaced);
+    for (long i = 0; i < b.hold_steps; ++i, ++wheels) {
+      sim::PlaceBall(world.ball(0), b.shot.x, b.shot.y, 0, 0);
+      if (drive == Drive::kReplay) world.SetWheels(0, wheels->first, wheels->second);
+      world.Step();
+    }
+    sim::PlaceBall(world.ball(0), b.shot.x, b.shot.y, b.shot.vx, b.shot.vy);
+    for (long i = 0; i < b.play_steps; ++i, ++wheels) {
+      if (drive == Drive::kReplay) world.SetWheels(0, wheels->first, wheels->second);
+      world.Step();
+    }
+    steps += b.hold_steps + b.play_steps;
+    if (check && reset_keeper) (*check)(world, 1);   // Goal Defending: after every shot
+  }
+  if (check && !reset_keeper) (*check)(world, 1);    // the keeper: at the end
+  return steps;
+}
+
+long RunBare(const Case& c, Drive drive, const EndCheck* check = nullptr) {
+  switch (c.info->kind) {
+    case Kind::kPursuit: return BarePursuit(c, drive, check);
+    case Kind::kRotation: return BareRotation(c, drive, check);
+    case Kind::kDefending: return BareGoal(c, drive, check, /*reset_keeper=*/true);
+    case Kind::kKeeper: return BareGoal(c, drive, check, /*reset_keeper=*/false);
+  }
+  return 0;
+}
+
+// One untimed replay must leave every body exactly where the full run left it.
+void CheckReplay(const Case& c) {
+  size_t end = 0;
+  long mismatches = 0;
+  const EndCheck check = [&](const sim::SoccerWorld& world, int balls) {
+    Require(end < c.ends.size(), "more ends than recorded");
+    const std::vector<b2Transform>& want = c.ends[end++];
+    std::vector<b2Transform> got;
+    for (int i = 0; i < world.robot_count(); ++i) got.push_back(State(world.robot(i)));
+    for (int i = 0; i < balls; ++i) got.push_back(State(world.ball(i)));
+    Require(got.size() == want.size(), "bodies at an end");
+    for (size_t i = 0; i < got.size(); ++i) mismatches += !Same(got[i], want[i]);
+  };
+  Require(RunBare(c, Drive::kReplay, &check) == c.world_steps, "replayed steps");
+  Require(end == c.ends.size(), "every end replayed");
+  Require(mismatches == 0, std::to_string(mismatches) + " bodies end elsewhere in the replay");
 }
 
 Case MakeCase(const ScenarioInfo& info) {
@@ -385,72 +534,17 @@ Case MakeCase(const ScenarioInfo& info) {
     case Kind::kDefending: BuildDefending(c, rec); break;
     case Kind::kKeeper: BuildKeeper(c, rec); break;
   }
+  CheckReplay(c);
   return c;
 }
 
-// Built on first use (the recording evaluation is not timed) and kept for the whole run.
+// Built on first use (the recording evaluation and the check are not timed) and kept for the
+// whole run.
 const Case& GetCase(const ScenarioInfo& info) {
   static std::map<const ScenarioInfo*, std::unique_ptr<Case>> cases;
   auto& slot = cases[&info];
   if (!slot) slot = std::make_unique<Case>(MakeCase(info));
   return *slot;
-}
-
-// The bare runs: world set-up and stepping only. Each returns the steps it made (checked).
-long BarePursuit(const Case& c) {
-  long steps = 0;
-  for (const PursuitTest& t : c.pursuit) {
-    sim::SoccerWorld world(c.platform);
-    for (const sim::Pose& start : t.starts) {
-      const int i = world.AddRobot(start);
-      world.AddBall(t.ball.x, t.ball.y, /*sensor=*/true, i);
-      world.SetWheels(i, kBareLeft, kBareRight);
-    }
-    for (long s = 1; s <= t.steps; ++s) {
-      world.Step();
-      for (int i : t.disable_at[s]) world.robot(i).SetEnabled(false);
-    }
-    steps += t.steps;
-  }
-  return steps;
-}
-
-long BareRotation(const Case& c) {
-  sim::SoccerWorld world(c.platform);
-  world.AddBall(0, 0, /*sensor=*/true, 0);
-  for (const sim::Pose& start : c.rotation_starts) world.SetWheels(world.AddRobot(start), kBareLeft, kBareRight);
-  for (long s = 0; s < c.world_steps; ++s) world.Step();
-  return c.world_steps;
-}
-
-long BareGoal(const Case& c, bool reset_keeper) {
-  sim::SoccerWorld world(c.platform);
-  world.AddRobot(c.keeper_start);
-  world.AddBall(0, 0, /*sensor=*/false, 0);
-  world.SetWheels(0, kBareLeft, kBareRight);
-  long steps = 0;
-  for (const BareShot& b : c.shots) {
-    if (reset_keeper) sim::PlaceRobot(world.robot(0), c.keeper_start);
-    if (b.hold_steps > 0) sim::PlaceRobot(world.robot(0), b.displaced);
-    for (long i = 0; i < b.hold_steps; ++i) {
-      sim::PlaceBall(world.ball(0), b.shot.x, b.shot.y, 0, 0);
-      world.Step();
-    }
-    sim::PlaceBall(world.ball(0), b.shot.x, b.shot.y, b.shot.vx, b.shot.vy);
-    for (long i = 0; i < b.play_steps; ++i) world.Step();
-    steps += b.hold_steps + b.play_steps;
-  }
-  return steps;
-}
-
-long RunBare(const Case& c) {
-  switch (c.info->kind) {
-    case Kind::kPursuit: return BarePursuit(c);
-    case Kind::kRotation: return BareRotation(c);
-    case Kind::kDefending: return BareGoal(c, /*reset_keeper=*/true);
-    case Kind::kKeeper: return BareGoal(c, /*reset_keeper=*/false);
-  }
-  return 0;
 }
 
 // ---- Benchmarks ---------------------------------------------------------------------------
@@ -466,37 +560,42 @@ void SetCounters(benchmark::State& state, const Case& c, bool full) {
                  " world_steps/eval=" + std::to_string(c.world_steps));
 }
 
-void BM_Full(benchmark::State& state, const ScenarioInfo* info) {
-  const Case* c = nullptr;
+const Case* CaseOrSkip(benchmark::State& state, const ScenarioInfo* info) {
   try {
-    c = &GetCase(*info);
+    return &GetCase(*info);
   } catch (const std::exception& e) {
     state.SkipWithError(e.what());
+    return nullptr;
+  }
+}
+
+void BM_Full(benchmark::State& state, const ScenarioInfo* info) {
+  const Case* c = CaseOrSkip(state, info);
+  if (!c) {
     for (auto _ : state) {}
     return;
   }
   double fitness = 0;
   for (auto _ : state) {
     const Evaluation e = Evaluate(c->network.get(), c->scenario, kDefaultSeed);
-    fitness = e.fitness;
-    benchmark::DoNotOptimize(fitness);
+    fitness = e.fitness;   // Evaluate cannot be optimised away (another translation unit)
   }
-  if (fitness != c->reference.fitness) state.SkipWithError("the evaluation is not deterministic");
+  if (fitness != c->reference.fitness) {
+    state.SkipWithError(("the evaluation is not deterministic: fitness " + std::to_string(fitness) + ", recorded " +
+                         std::to_string(c->reference.fitness)).c_str());
+  }
   SetCounters(state, *c, /*full=*/true);
 }
 
-void BM_Bare(benchmark::State& state, const ScenarioInfo* info) {
-  const Case* c = nullptr;
-  try {
-    c = &GetCase(*info);
-  } catch (const std::exception& e) {
-    state.SkipWithError(e.what());
+void BM_Bare(benchmark::State& state, const ScenarioInfo* info, Drive drive) {
+  const Case* c = CaseOrSkip(state, info);
+  if (!c) {
     for (auto _ : state) {}
     return;
   }
   long steps = 0;
   for (auto _ : state) {
-    steps = RunBare(*c);
+    steps = RunBare(*c, drive);
     benchmark::DoNotOptimize(steps);
   }
   if (steps != c->world_steps) state.SkipWithError("the bare run made a different number of steps");
@@ -558,20 +657,28 @@ void PrintSummary(const CollectingReporter& reporter, std::FILE* out) {
   for (const ScenarioInfo& info : kScenarios) {
     const double full = reporter.SecondsPerEval(std::string("Full/") + info.bench_name);
     const double bare = reporter.SecondsPerEval(std::string("Bare/") + info.bench_name);
+    const double spin = reporter.SecondsPerEval(std::string("BareSpin/") + info.bench_name);
     if (full <= 0 || bare <= 0) continue;
     const Case& c = GetCase(info);   // built already: both benchmarks ran
     if (!header) {
       std::fprintf(out,
-                   "\nSimulation cost per scenario (this run, CPU time; full = cgnp::Evaluate, bare = the same "
-                   "worlds and steps without networks, sensor reads or objectives)\n"
-                   "%-16s %12s %12s %14s %14s %12s %12s %10s\n",
-                   "scenario", "robot_steps", "world_steps", "full robot-st/s", "bare robot-st/s", "full ns/r-st",
-                   "bare ns/r-st", "full/bare");
+                   "\nCost per robot-step, this run (CPU time). full: cgnp::Evaluate; bare: the same worlds, bodies "
+                   "and steps with the\nrecorded wheel commands replayed, no networks, sensor reads or objectives; "
+                   "spin: bare with every robot\nspinning at (0.5, -0.5) instead (information only).\n"
+                   "%-16s %11s %11s %13s %13s %10s %10s %10s %9s %9s\n",
+                   "scenario", "robot_steps", "world_steps", "full r-st/s", "bare r-st/s", "full ns", "bare ns",
+                   "spin ns", "full/bare", "full/spin");
       header = true;
     }
     const double rs = static_cast<double>(c.robot_steps);
-    std::fprintf(out, "%-16s %12ld %12ld %14.0f %14.0f %12.1f %12.1f %10.3f\n", info.table_name, c.robot_steps,
-                 c.world_steps, rs / full, rs / bare, full / rs * 1e9, bare / rs * 1e9, full / bare);
+    char spin_ns[32] = "-", spin_ratio[32] = "-";
+    if (spin > 0) {
+      std::snprintf(spin_ns, sizeof spin_ns, "%.1f", spin / rs * 1e9);
+      std::snprintf(spin_ratio, sizeof spin_ratio, "%.3f", full / spin);
+    }
+    std::fprintf(out, "%-16s %11ld %11ld %13.0f %13.0f %10.1f %10.1f %10s %9.3f %9s\n", info.table_name,
+                 c.robot_steps, c.world_steps, rs / full, rs / bare, full / rs * 1e9, bare / rs * 1e9, spin_ns,
+                 full / bare, spin_ratio);
     char line[256];
     const double overhead = full / bare - 1;
     std::snprintf(line, sizeof line,
@@ -622,7 +729,9 @@ int main(int argc, char** argv) {
   for (const ScenarioInfo& info : kScenarios) {
     benchmark::RegisterBenchmark((std::string("Full/") + info.bench_name).c_str(), BM_Full, &info)
         ->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark((std::string("Bare/") + info.bench_name).c_str(), BM_Bare, &info)
+    benchmark::RegisterBenchmark((std::string("Bare/") + info.bench_name).c_str(), BM_Bare, &info, Drive::kReplay)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark((std::string("BareSpin/") + info.bench_name).c_str(), BM_Bare, &info, Drive::kSpin)
         ->Unit(benchmark::kMillisecond);
   }
 

@@ -220,7 +220,8 @@ void DrawBodies(cairo_t* cr, const TrailRecorder& trails) {
       if (ball_ends.First(piece.back())) DrawBall(cr, piece.back(), 1);
 }
 
-// A short line of `color` and `label` ending at x = `right`; returns where it starts.
+// A short line of `color` and `label` ending at x = `right`; returns where it starts. The
+// line is filled, not stroked, so that every stroke of a trail colour is a trail.
 double LegendEntry(cairo_t* cr, double right, double y, const Rgb& color, bool dashed, const std::string& label) {
   cairo_text_extents_t extents;
   cairo_text_extents(cr, label.c_str(), &extents);
@@ -230,15 +231,12 @@ double LegendEntry(cairo_t* cr, double right, double y, const Rgb& color, bool d
   cairo_show_text(cr, label.c_str());
   const double line_right = text_x - 6, line_left = line_right - 28;
   SetColor(cr, color);
-  cairo_set_line_width(cr, 3);
   if (dashed) {
-    const double dash = 6;
-    cairo_set_dash(cr, &dash, 1, 0);
+    for (double x = line_left; x < line_right; x += 12) cairo_rectangle(cr, x, y - 5.5, 6, 3);
+  } else {
+    cairo_rectangle(cr, line_left, y - 5.5, line_right - line_left, 3);
   }
-  cairo_move_to(cr, line_left, y - 4);
-  cairo_line_to(cr, line_right, y - 4);
-  cairo_stroke(cr);
-  cairo_set_dash(cr, nullptr, 0, 0);
+  cairo_fill(cr);
   return line_left - 18;
 }
 
@@ -358,7 +356,10 @@ void WriteFieldPicture(const std::string& path, const TrailRecorder& trails, con
   try {
     WriteFileAtomically(path, bytes);
   } catch (const std::runtime_error& e) {
-    throw InputError(e.what());
+    // "PATH.tmp.PID: cannot create: reason" -> "PATH: cannot create: reason".
+    const std::string message = e.what();
+    const auto colon = message.rfind(path, 0) == 0 ? message.find(": ", path.size()) : std::string::npos;
+    throw InputError(path + (colon == std::string::npos ? ": " + message : message.substr(colon)));
   }
 }
 

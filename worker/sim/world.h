@@ -36,6 +36,10 @@ class SoccerWorld {
 
   // The wheel command robot `i` drives with from now on.
   void SetWheels(int i, double left, double right);
+  // Robot `i`'s current wheel command (left, right). A read-only hook for
+  // worker/bench/simulation_benchmark.cc, which records an evaluation's commands and
+  // replays them in a bare world; nothing in the simulation needs it.
+  std::pair<double, double> wheels(int i) const { return wheels_[i]; }
 
   // Applies friction and the wheel commands, then advances the world by one step.
   void Step();

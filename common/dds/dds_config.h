@@ -1,0 +1,22 @@
+#ifndef CGNP_DDS_DDS_CONFIG_H_
+#define CGNP_DDS_DDS_CONFIG_H_
+
+#include <string>
+
+namespace cgnp::dds {
+
+// Chooses the Cyclone DDS configuration every participant of this process uses, and sets
+// CYCLONEDDS_URI to it before any participant exists:
+//   1. `flag_path` (--dds-config), when given;
+//   2. else CYCLONEDDS_URI, when set;
+//   3. else the project's loopback-only config (configs/dds/loopback.xml), found relative to
+//      the executable (build/bin/../../configs/dds, ../share/cgnp/dds, /usr/share/cgnp/dds)
+//      or through CGNP_CONFIG_DIR.
+// Never falls back to Cyclone's built-in default, which multicasts on every interface:
+// throws InputError when no config can be found. Returns a line for the log saying which
+// config is in use.
+std::string SelectDdsConfig(const std::string& flag_path);
+
+}  // namespace cgnp::dds
+
+#endif  // CGNP_DDS_DDS_CONFIG_H_

@@ -1,0 +1,105 @@
+#ifndef CGNP_DDS_MESSAGES_H_
+#define CGNP_DDS_MESSAGES_H_
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <dds/dds.h>
+
+namespace cgnp::dds {
+
+// C++ forms of the IDL's samples (idl/cgnp.idl), with Write and Take for each: the only
+// place that touches the generated C structs. Take returns every sample available and
+// removes it from the reader; `alive` is false for a keyed instance whose writer disposed it
+// or is gone (the sample then only carries the key).
+
+struct RunDefinitionMsg {
+  std::string run_id;
+  std::uint64_t content_hash = 0;
+  std::string build_fingerprint;
+  int protocol_version = 0;
+  std::string definition;   // pb::RunDefinition, binary
+  bool alive = true;
+};
+
+struct TaskMsg {
+  std::uint64_t task_id = 0;
+  std::vector<double> genome;
+};
+
+struct TaskBatchMsg {
+  std::string worker_id;
+  std::string run_id;
+  std::uint64_t content_hash = 0;
+  std::vector<TaskMsg> tasks;
+};
+
+struct ResultMsg {
+  std::uint64_t task_id = 0;
+  bool ok = false;
+  double fitness = 0;
+  std::string error;
+  double seconds = 0;
+  std::vector<std::pair<std::string, double>> metrics;
+};
+
+struct ResultBatchMsg {
+  std::string run_id;
+  std::string worker_id;
+  std::vector<ResultMsg> results;
+};
+
+struct WorkerStatusMsg {
+  std::string worker_id;
+  std::string host;
+  int pid = 0;
+  int threads = 0;
+  int capacity = 0;
+  int in_hand = 0;
+  std::uint64_t tasks_done = 0;
+  std::string build_fingerprint;
+  int protocol_version = 0;
+  bool alive = true;
+};
+
+struct ProgressMsg {
+  std::string run_id;
+  std::string name;
+  std::string phase;
+  int generation = 0;
+  int generations = 0;
+  double best = 0;
+  double mean = 0;
+  std::uint64_t evaluations_done = 0;
+  std::uint64_t evaluations_total = 0;
+  int workers_alive = 0;
+  double elapsed_s = 0;
+  double eta_s = -1;
+  std::string message;
+  bool alive = true;
+};
+
+// Each Write throws std::runtime_error when Cyclone refuses the sample.
+void Write(dds_entity_t writer, const RunDefinitionMsg& msg);
+void Write(dds_entity_t writer, const TaskBatchMsg& msg);
+void Write(dds_entity_t writer, const ResultBatchMsg& msg);
+void Write(dds_entity_t writer, const WorkerStatusMsg& msg);
+void Write(dds_entity_t writer, const ProgressMsg& msg);
+
+// Disposes the keyed instance named by the message's key.
+void Dispose(dds_entity_t writer, const WorkerStatusMsg& msg);
+void Dispose(dds_entity_t writer, const RunDefinitionMsg& msg);
+
+std::vector<RunDefinitionMsg> TakeRunDefinitions(dds_entity_t reader);
+std::vector<TaskBatchMsg> TakeTaskBatches(dds_entity_t reader);
+std::vector<ResultBatchMsg> TakeResultBatches(dds_entity_t reader);
+std::vector<WorkerStatusMsg> TakeWorkerStatus(dds_entity_t reader);
+std::vector<ProgressMsg> TakeProgress(dds_entity_t reader);
+// Reads (keeps) the latest progress of every run, for monitors.
+std::vector<ProgressMsg> ReadProgress(dds_entity_t reader);
+
+}  // namespace cgnp::dds
+
+#endif  // CGNP_DDS_MESSAGES_H_

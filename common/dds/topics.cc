@@ -1,0 +1,84 @@
+#include "dds/topics.h"
+
+#include <memory>
+
+#include "cgnp.h"
+
+namespace cgnp::dds {
+namespace {
+
+struct QosDeleter {
+  void operator()(dds_qos_t* q) const { dds_delete_qos(q); }
+};
+using Qos = std::unique_ptr<dds_qos_t, QosDeleter>;
+
+const dds_topic_descriptor_t* Descriptor(TopicKind kind) {
+  switch (kind) {
+    case TopicKind::kRunDefinition: return &cgnp_RunDefinition_desc;
+    case TopicKind::kTasks: return &cgnp_TaskBatch_desc;
+    case TopicKind::kResults: return &cgnp_ResultBatch_desc;
+    case TopicKind::kWorkerStatus: return &cgnp_WorkerStatus_desc;
+    case TopicKind::kProgress: return &cgnp_Progress_desc;
+  }
+  return nullptr;
+}
+
+// The QoS of each topic (idl/README.md says why).
+Qos QosFor(TopicKind kind) {
+  Qos qos(dds_create_qos());
+  dds_qset_reliability(qos.get(), DDS_RELIABILITY_RELIABLE, DDS_SECS(10));
+  switch (kind) {
+    case TopicKind::kRunDefinition:
+    case TopicKind::kWorkerStatus:
+    case TopicKind::kProgress:
+      // State: the latest sample per key, kept for readers that join later.
+      dds_qset_durability(qos.get(), DDS_DURABILITY_TRANSIENT_LOCAL);
+      dds_qset_history(qos.get(), DDS_HISTORY_KEEP_LAST, 1);
+      break;
+    case TopicKind::kTasks:
+    case TopicKind::kResults:
+      // Work: every sample matters and none may be overwritten; the coordinator's flow
+      // control bounds how many are outstanding, so keep-all cannot grow without bound.
+      dds_qset_durability(qos.get(), DDS_DURABILITY_VOLATILE);
+      dds_qset_history(qos.get(), DDS_HISTORY_KEEP_ALL, 0);
+      break;
+  }
+  dds_qset_liveliness(qos.get(), DDS_LIVELINESS_AUTOMATIC, DDS_INFINITY);
+  return qos;
+}
+
+}  // namespace
+
+const char* TopicName(TopicKind kind) {
+  switch (kind) {
+    case TopicKind::kRunDefinition: return "cgnp_run_definition";
+    case TopicKind::kTasks: return "cgnp_tasks";
+    case TopicKind::kResults: return "cgnp_results";
+    case TopicKind::kWorkerStatus: return "cgnp_worker_status";
+    case TopicKind::kProgress: return "cgnp_progress";
+  }
+  return "?";
+}
+
+Entity CreateParticipant(int domain) {
+  return Entity(Check(dds_create_participant(static_cast<dds_domainid_t>(domain), nullptr, nullptr),
+                      "creating the DDS participant"));
+}
+
+Entity CreateTopic(dds_entity_t participant, TopicKind kind) {
+  const Qos qos = QosFor(kind);
+  return Entity(Check(dds_create_topic(participant, Descriptor(kind), TopicName(kind), qos.get(), nullptr),
+                      TopicName(kind)));
+}
+
+Entity CreateReader(dds_entity_t participant, dds_entity_t topic, TopicKind kind) {
+  const Qos qos = QosFor(kind);
+  return Entity(Check(dds_create_reader(participant, topic, qos.get(), nullptr), "creating a reader"));
+}
+
+Entity CreateWriter(dds_entity_t participant, dds_entity_t topic, TopicKind kind) {
+  const Qos qos = QosFor(kind);
+  return Entity(Check(dds_create_writer(participant, topic, qos.get(), nullptr), "creating a writer"));
+}
+
+}  // namespace cgnp::dds
