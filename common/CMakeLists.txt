@@ -24,9 +24,10 @@ add_library(cgnp_util STATIC
   util/random.cc
   util/text_proto.cc
   util/thread_pool.cc
+  util/json_text.cc
 )
 target_include_directories(cgnp_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(cgnp_util PUBLIC protobuf::libprotobuf Threads::Threads)
+target_link_libraries(cgnp_util PUBLIC protobuf::libprotobuf Threads::Threads nlohmann_json::nlohmann_json)
 
 # The CGNP library: nodes, execution, genome, files. No Box2D, no DDS.
 add_library(cgnp STATIC

@@ -1,6 +1,7 @@
 #ifndef CGNP_UTIL_RANDOM_H_
 #define CGNP_UTIL_RANDOM_H_
 
+#include <array>
 #include <cstdint>
 
 namespace cgnp {
@@ -24,6 +25,12 @@ class Random {
 
   // A seed for an independent stream, derived from `seed` and a stream number.
   static std::uint64_t Derive(std::uint64_t seed, std::uint64_t stream);
+
+  // The generator's state, for checkpoints: restoring it continues the same sequence.
+  std::array<std::uint64_t, 4> state() const { return {s_[0], s_[1], s_[2], s_[3]}; }
+  void set_state(const std::array<std::uint64_t, 4>& state) {
+    for (int i = 0; i < 4; ++i) s_[i] = state[i];
+  }
 
  private:
   std::uint64_t s_[4];

@@ -1,0 +1,40 @@
+#ifndef CGNP_COORDINATOR_DDS_TRAINING_H_
+#define CGNP_COORDINATOR_DDS_TRAINING_H_
+
+#include <atomic>
+#include <memory>
+
+#include "dds/entity.h"
+#include "dds_dispatcher.h"
+#include "local_workers.h"
+#include "progress.h"
+#include "train_command.h"
+#include "training_config.h"
+
+namespace cgnp {
+
+// Everything a run over DDS needs besides the trainer: the participant (on the chosen DDS
+// config, loopback by default), the dispatcher, local workers when asked for, and the run's
+// progress on the cgnp_progress topic (durable, so a monitor started late sees it at once),
+// also passed on to the console.
+class DdsTraining : public ProgressSink {
+ public:
+  DdsTraining(const TrainingPlan& plan, const TrainOptions& options, const std::atomic<bool>* interrupted,
+              ProgressSink* console);
+  ~DdsTraining() override;
+
+  Evaluator& evaluator() { return *dispatcher_; }
+  void Report(const ProgressReport& report) override;
+
+ private:
+  std::string name_;
+  ProgressSink* console_;
+  dds::Entity participant_;
+  dds::Entity progress_topic_, progress_writer_;
+  std::unique_ptr<DdsDispatcher> dispatcher_;
+  std::unique_ptr<LocalWorkers> local_workers_;
+};
+
+}  // namespace cgnp
+
+#endif  // CGNP_COORDINATOR_DDS_TRAINING_H_

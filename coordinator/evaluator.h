@@ -1,0 +1,51 @@
+#ifndef CGNP_COORDINATOR_EVALUATOR_H_
+#define CGNP_COORDINATOR_EVALUATOR_H_
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cgnp/genome.h"
+#include "service/run_evaluator.h"
+
+namespace cgnp {
+
+struct EvaluationTask {
+  std::uint64_t task_id;   // unique within the run
+  Genome genome;
+};
+
+// The run cannot go on: a task failed too often, or no worker came. Exit status 3.
+class RunFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The run was interrupted (SIGINT); the last checkpoint stands.
+class Interrupted : public std::runtime_error {
+ public:
+  Interrupted() : std::runtime_error("interrupted") {}
+};
+
+// Evaluates genomes of one run: in-process on threads, or on workers over DDS. Results come
+// back in task order, whatever order they were computed in.
+class Evaluator {
+ public:
+  virtual ~Evaluator() = default;
+
+  // Evaluates every task; throws RunFailure or Interrupted.
+  virtual std::vector<TaskResult> EvaluateAll(const std::vector<EvaluationTask>& tasks) = 0;
+
+  // Dispatch counters for summary.json (reassignments, dropped samples, ...).
+  virtual nlohmann::json Counters() const { return nlohmann::json::object(); }
+  // Workers that took part so far.
+  virtual int workers_seen() const { return 0; }
+  virtual int workers_alive() const { return 0; }
+};
+
+}  // namespace cgnp
+
+#endif  // CGNP_COORDINATOR_EVALUATOR_H_

@@ -1,0 +1,56 @@
+// cgnp-coordinator: trains CGNP networks (GA, then hill climbing), evaluating genomes on
+// workers over DDS or in this process; and monitors the runs on a DDS domain.
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "monitor_command.h"
+#include "train_command.h"
+#include "util/input_error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"cgnp-coordinator: trains CGNP networks over DDS"};
+  app.require_subcommand(1);
+
+  cgnp::TrainOptions train;
+  std::uint64_t seed = 0;
+  CLI::App* cmd = app.add_subcommand("train", "Train a network: GA, then hill climbing");
+  cmd->add_option("--config", train.config, "Training config (text format)")->required();
+  cmd->add_option("--out", train.out, "Output folder")->required();
+  cmd->add_option("--preset", train.preset, "A preset of the config (e.g. quick, thesis)");
+  CLI::Option* seed_option = cmd->add_option("--seed", seed, "GA seed (default: the config's)");
+  cmd->add_option("--local-workers", train.local_workers, "Also start N workers on this machine")->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--in-process", train.in_process, "Evaluate on threads in this process, without DDS");
+  cmd->add_option("--threads", train.threads, "Threads for --in-process (default: usable cores)")->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--resume", train.resume, "Continue the run in --out from its checkpoint");
+  cmd->add_flag("--force", train.force, "Empty a non-empty --out and start over");
+  cmd->add_option("--domain", train.domain, "DDS domain id (default 0)")->check(CLI::Range(0, 232));
+  cmd->add_option("--dds-config", train.dds_config, "Cyclone DDS config (default: configs/dds/loopback.xml)");
+  cmd->add_option("--worker-binary", train.worker_binary, "cgnp-worker for --local-workers (default: beside this binary)");
+
+  cgnp::MonitorOptions monitor;
+  CLI::App* mon = app.add_subcommand("monitor", "List the runs on a DDS domain and follow them");
+  mon->add_flag("--once", monitor.once, "Print what is there and exit");
+  mon->add_flag("--json", monitor.json, "Print JSON");
+  mon->add_option("--timeout", monitor.timeout_s, "With --once: how long to wait for runs (s)");
+  mon->add_option("--domain", monitor.domain, "DDS domain id (default 0)")->check(CLI::Range(0, 232));
+  mon->add_option("--dds-config", monitor.dds_config, "Cyclone DDS config (default: configs/dds/loopback.xml)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int status = app.exit(e);
+    return status == 0 ? 0 : 2;
+  }
+  if (seed_option->count() > 0) train.seed = seed;
+  try {
+    if (cmd->parsed()) return cgnp::RunTrain(train);
+    return cgnp::RunMonitor(monitor);
+  } catch (const cgnp::InputError& e) {
+    std::cerr << "cgnp-coordinator: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "cgnp-coordinator: error: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,28 @@
+#include "result_cache.h"
+
+namespace cgnp {
+
+const ResultCache::Entry* ResultCache::Find(const Genome& genome) const {
+  const auto it = entries_.find(genome);
+  return it == entries_.end() ? nullptr : &it->second;
+}
+
+void ResultCache::SaveTo(google::protobuf::RepeatedPtrField<pb::CachedResult>* out) const {
+  for (const auto& [genome, entry] : entries_) {
+    pb::CachedResult* r = out->Add();
+    r->mutable_genome()->Assign(genome.begin(), genome.end());
+    r->set_fitness(entry.fitness);
+    for (const auto& [name, value] : entry.metrics) (*r->mutable_metrics())[name] = value;
+  }
+}
+
+void ResultCache::LoadFrom(const google::protobuf::RepeatedPtrField<pb::CachedResult>& in) {
+  entries_.clear();
+  for (const pb::CachedResult& r : in) {
+    Entry entry{r.fitness(), {}};
+    for (const auto& [name, value] : r.metrics()) entry.metrics[name] = value;
+    entries_[Genome(r.genome().begin(), r.genome().end())] = std::move(entry);
+  }
+}
+
+}  // namespace cgnp

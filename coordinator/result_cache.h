@@ -1,0 +1,36 @@
+#ifndef CGNP_COORDINATOR_RESULT_CACHE_H_
+#define CGNP_COORDINATOR_RESULT_CACHE_H_
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "cgnp/genome.h"
+#include "proto/training.pb.h"
+
+namespace cgnp {
+
+// Results by genome: identical genomes within a run (elites, duplicates, revisited
+// neighbours) are evaluated once (the thesis's Section 8.2.8). Genomes compare bit for bit.
+class ResultCache {
+ public:
+  struct Entry {
+    double fitness = 0;
+    std::map<std::string, double> metrics;
+  };
+
+  const Entry* Find(const Genome& genome) const;
+  void Put(const Genome& genome, Entry entry) { entries_[genome] = std::move(entry); }
+  size_t size() const { return entries_.size(); }
+
+  // For checkpoints, in genome order (so the bytes do not depend on insertion order).
+  void SaveTo(google::protobuf::RepeatedPtrField<pb::CachedResult>* out) const;
+  void LoadFrom(const google::protobuf::RepeatedPtrField<pb::CachedResult>& in);
+
+ private:
+  std::map<Genome, Entry> entries_;
+};
+
+}  // namespace cgnp
+
+#endif  // CGNP_COORDINATOR_RESULT_CACHE_H_

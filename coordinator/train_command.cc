@@ -1,0 +1,108 @@
+#include "train_command.h"
+
+#include <csignal>
+#include <filesystem>
+#include <memory>
+
+#include <spdlog/sinks/basic_file_sink.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include "console_progress.h"
+#include "dds_training.h"
+#include "in_process_evaluator.h"
+#include "trainer.h"
+#include "training_config.h"
+#include "util/input_error.h"
+#include "util/thread_pool.h"
+
+namespace cgnp {
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+
+extern "C" void OnInterrupt(int) {
+  g_interrupted = true;
+  std::signal(SIGINT, SIG_DFL);   // a second Ctrl-C ends the process at once
+}
+
+// A non-empty output folder is refused unless resuming (its checkpoint is then checked
+// against the config) or forced (it is emptied).
+void PrepareOutDir(const TrainOptions& o) {
+  namespace fs = std::filesystem;
+  const bool exists = fs::exists(o.out);
+  if (exists && !fs::is_directory(o.out)) throw InputError(o.out + ": --out is not a folder");
+  const bool empty = !exists || fs::is_empty(o.out);
+  if (o.resume) {
+    if (!fs::is_regular_file(o.out + "/checkpoint.pb"))
+      throw InputError(o.out + ": --resume: no checkpoint.pb to resume from");
+    return;
+  }
+  if (!empty && !o.force)
+    throw InputError(o.out + ": --out is not empty; --resume continues the run in it, --force starts over");
+  if (!empty) fs::remove_all(o.out);
+  fs::create_directories(o.out);
+}
+
+void SetUpLogging(const std::string& out_dir) {
+  auto console = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
+  auto file = std::make_shared<spdlog::sinks::basic_file_sink_mt>(out_dir + "/coordinator.log");
+  auto logger = std::make_shared<spdlog::logger>("coordinator", spdlog::sinks_init_list{console, file});
+  logger->flush_on(spdlog::level::info);
+  spdlog::set_default_logger(logger);
+}
+
+std::string ResumeCommand(const TrainOptions& o) {
+  std::string cmd = "cgnp-coordinator train --config " + o.config + " --out " + o.out + " --resume";
+  if (!o.preset.empty()) cmd += " --preset " + o.preset;
+  if (o.seed) cmd += " --seed " + std::to_string(*o.seed);
+  if (o.in_process) cmd += " --in-process";
+  if (o.local_workers) cmd += " --local-workers " + std::to_string(o.local_workers);
+  return cmd;
+}
+
+}  // namespace
+
+int RunTrain(const TrainOptions& options) {
+  const TrainingPlan plan = LoadTrainingPlan(options.config, options.preset, options.seed);
+  PrepareOutDir(options);
+  SetUpLogging(options.out);
+  std::signal(SIGINT, OnInterrupt);
+  std::signal(SIGTERM, OnInterrupt);
+  spdlog::info("training {} (config {}, seed {}, {} genes, population {} x {} generations)", plan.config.name(),
+               options.config, plan.config.seed(), plan.definition.genome_length(), plan.config.ga().population(),
+               plan.config.ga().generations());
+  ConsoleProgress console;
+  std::unique_ptr<DdsTraining> dds;
+  std::unique_ptr<Evaluator> evaluator;
+  ProgressSink* progress = &console;
+  if (options.in_process) {
+    const int threads = options.threads > 0 ? options.threads : UsableCores();
+    spdlog::info("evaluating in this process on {} threads", threads);
+    evaluator = std::make_unique<InProcessEvaluator>(plan.definition, threads,
+                                                     plan.config.dispatch().max_task_failures(), &g_interrupted);
+  } else {
+    dds = std::make_unique<DdsTraining>(plan, options, &g_interrupted, &console);
+    progress = dds.get();
+  }
+  Evaluator& eval = evaluator ? *evaluator : dds->evaluator();
+  Trainer trainer(plan, eval, options.out, progress);
+  try {
+    const TrainingOutcome outcome = trainer.Run(options.resume);
+    spdlog::info("done: best fitness {:.17g} (GA {:.17g}, hill climbing {:.17g}, local maximum {}), {} evaluations",
+                 outcome.best_fitness, outcome.ga_best_fitness, outcome.hc_best_fitness,
+                 outcome.hc_local_max_reached ? "reached" : "not reached", outcome.evaluations);
+    spdlog::info("outputs in {}", options.out);
+    return 0;
+  } catch (const RunFailure& e) {
+    trainer.WriteFailure("failed", e.what());
+    spdlog::error("run failed: {}", e.what());
+    return 3;
+  } catch (const Interrupted&) {
+    trainer.WriteFailure("interrupted", "interrupted; the checkpoint of the last finished generation stands");
+    spdlog::warn("interrupted. Resume with:\n  {}", ResumeCommand(options));
+    return 130;
+  }
+}
+
+}  // namespace cgnp

@@ -1,0 +1,31 @@
+#ifndef CGNP_COORDINATOR_TRAIN_COMMAND_H_
+#define CGNP_COORDINATOR_TRAIN_COMMAND_H_
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace cgnp {
+
+struct TrainOptions {
+  std::string config;
+  std::string out;
+  std::string preset;
+  std::optional<std::uint64_t> seed;
+  int local_workers = 0;
+  bool in_process = false;
+  int threads = 0;          // in-process threads; 0: the usable cores
+  bool resume = false;
+  bool force = false;
+  int domain = 0;
+  std::string dds_config;
+  std::string worker_binary;   // for --local-workers; default: cgnp-worker beside this binary
+};
+
+// `cgnp-coordinator train`: exit status 0 when the run finished, 2 for bad input, 3 when
+// the run failed (tasks failing, no worker), 130 when interrupted (the checkpoint stands).
+int RunTrain(const TrainOptions& options);
+
+}  // namespace cgnp
+
+#endif  // CGNP_COORDINATOR_TRAIN_COMMAND_H_

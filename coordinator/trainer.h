@@ -1,0 +1,88 @@
+#ifndef CGNP_COORDINATOR_TRAINER_H_
+#define CGNP_COORDINATOR_TRAINER_H_
+
+#include <chrono>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "evaluator.h"
+#include "genetic_algorithm.h"
+#include "progress.h"
+#include "result_cache.h"
+#include "training_config.h"
+
+namespace cgnp {
+
+struct TrainingOutcome {
+  double best_fitness = 0;
+  double ga_best_fitness = 0;
+  double hc_best_fitness = 0;
+  bool hc_local_max_reached = false;
+  std::uint64_t evaluations = 0;
+};
+
+// Runs one training: the GA for G generations, then hill climbing on the top share of the
+// final population, evaluating through `evaluator` and writing into `out_dir`:
+//   checkpoint.pb      after every generation and round (binary, temp file + rename);
+//   generations.csv    generation,max,mean,min,evaluations,seconds; GA rows 0..G, then
+//                      hill-climbing rounds G+1..; evaluations cumulative and distinct;
+//                      seconds the wall time of that row's evaluations;
+//   best.textproto     the best network, self-contained;
+//   summary.json       best_fitness, ga_best_fitness, hc_best_fitness,
+//                      hc_local_max_reached, evaluations, best_metrics, wall_seconds,
+//                      workers_seen, status, dispatch counters.
+// Everything but the timings depends only on the plan: results are placed by task, never by
+// arrival, and every random draw comes from the plan's seed; resuming from a checkpoint ends
+// bit-identical to a run never interrupted.
+class Trainer {
+ public:
+  Trainer(const TrainingPlan& plan, Evaluator& evaluator, std::string out_dir, ProgressSink* progress);
+
+  // Starts afresh, or continues from out_dir's checkpoint (which must belong to this plan).
+  TrainingOutcome Run(bool resume);
+
+  // Writes summary.json for a run that did not finish (status "failed" or "interrupted").
+  void WriteFailure(const std::string& status, const std::string& message);
+
+ private:
+  std::vector<double> EvaluateGenomes(const std::vector<Genome>& genomes);
+  std::vector<Individual> Evaluated(const std::vector<Genome>& genomes);
+  void StartGa();
+  void RunGa();
+  void RunHillClimbing();
+  void AddRow(int generation, const std::vector<Individual>& individuals, double seconds);
+  void Report(const std::string& phase, int generation, const std::vector<Individual>& individuals);
+  void SaveCheckpoint(const std::string& phase);
+  void LoadCheckpoint();
+  void WriteOutputs(const TrainingOutcome& outcome);
+  Individual Best() const;
+
+  TrainingPlan plan_;
+  Evaluator& evaluator_;
+  std::string out_dir_;
+  ProgressSink* progress_;
+  std::unique_ptr<Network> template_;
+  std::vector<GeneInfo> genes_;
+  GeneticAlgorithm ga_;
+  Random random_;
+  ResultCache cache_;
+
+  // The run's state, all of it in the checkpoint.
+  int generation_ = -1;               // GA generations done; -1: none evaluated yet
+  std::vector<Individual> population_;
+  int hc_round_ = 0;
+  std::vector<Individual> climbers_;
+  bool hc_local_max_ = false;
+  std::uint64_t evaluations_ = 0;
+  std::uint64_t next_task_id_ = 1;
+  double ga_best_ = 0;
+  std::vector<std::string> rows_;
+
+  std::chrono::steady_clock::time_point started_;
+  std::chrono::steady_clock::time_point row_started_;
+};
+
+}  // namespace cgnp
+
+#endif  // CGNP_COORDINATOR_TRAINER_H_

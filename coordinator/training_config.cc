@@ -1,0 +1,105 @@
+#include "training_config.h"
+
+#include <cmath>
+
+#include "cgnp/genome.h"
+#include "cgnp/network_io.h"
+#include "scenarios/scenario_config.h"
+#include "util/hash.h"
+#include "util/input_error.h"
+#include "util/text_file.h"
+#include "util/text_proto.h"
+
+namespace cgnp {
+namespace {
+
+void Require(bool ok, const std::string& file, const std::string& field, const std::string& what) {
+  if (!ok) throw InputError(file + ": " + field + ": " + what);
+}
+
+// Defaults: the thesis's settings (Sections 7.1.3-7.4.3: pCrossover 0.6, pMutation 0.08,
+// 120 x 40), hill climbing on the top 5% for at most 20 rounds.
+void ResolveGa(pb::GaSettings& ga, const std::string& file) {
+  if (ga.population() == 0) ga.set_population(120);
+  if (ga.generations() == 0) ga.set_generations(40);
+  if (ga.p_crossover() == 0) ga.set_p_crossover(0.6);
+  if (ga.p_mutation() == 0) ga.set_p_mutation(0.08);
+  if (!ga.has_elitism()) ga.set_elitism(true);
+  Require(ga.population() >= 2 && ga.population() <= 100000, file, "ga.population", "must be 2..100000");
+  Require(ga.generations() >= 0 && ga.generations() <= 100000, file, "ga.generations", "must be 0..100000");
+  Require(ga.p_crossover() >= 0 && ga.p_crossover() <= 1, file, "ga.p_crossover", "must be in [0, 1]");
+  Require(ga.p_mutation() >= 0 && ga.p_mutation() <= 1, file, "ga.p_mutation", "must be in [0, 1]");
+}
+
+void ResolveHillClimbing(pb::HillClimbing& hc, const std::string& file) {
+  if (!hc.has_enabled()) hc.set_enabled(true);
+  if (hc.top_fraction() == 0) hc.set_top_fraction(0.05);
+  if (hc.max_rounds() == 0) hc.set_max_rounds(20);
+  Require(hc.top_fraction() > 0 && hc.top_fraction() <= 1, file, "hill_climbing.top_fraction", "must be in (0, 1]");
+  Require(hc.max_rounds() > 0 && hc.max_rounds() <= 100000, file, "hill_climbing.max_rounds", "must be 1..100000");
+}
+
+void ResolveDispatch(pb::DispatchSettings& d, const std::string& file) {
+  if (d.reassign_bound_s() == 0) d.set_reassign_bound_s(5);
+  if (d.max_task_failures() == 0) d.set_max_task_failures(3);
+  if (d.no_worker_timeout_s() == 0) d.set_no_worker_timeout_s(60);
+  if (d.batch_size() == 0) d.set_batch_size(16);
+  Require(d.task_timeout_s() >= 0, file, "dispatch.task_timeout_s", "must be >= 0 (0: adaptive)");
+  Require(d.reassign_bound_s() > 0, file, "dispatch.reassign_bound_s", "must be > 0");
+  Require(d.max_task_failures() >= 1, file, "dispatch.max_task_failures", "must be >= 1");
+  Require(d.no_worker_timeout_s() > 0, file, "dispatch.no_worker_timeout_s", "must be > 0");
+  Require(d.batch_size() >= 1 && d.batch_size() <= 4096, file, "dispatch.batch_size", "must be 1..4096");
+}
+
+const pb::Preset* FindPreset(const pb::TrainingConfig& config, const std::string& name) {
+  for (const pb::Preset& p : config.presets())
+    if (p.name() == name) return &p;
+  return nullptr;
+}
+
+std::string PresetNames(const pb::TrainingConfig& config) {
+  std::string names;
+  for (const pb::Preset& p : config.presets()) names += (names.empty() ? "" : ", ") + p.name();
+  return names.empty() ? "none" : names;
+}
+
+}  // namespace
+
+TrainingPlan LoadTrainingPlan(const std::string& path, const std::string& preset_name,
+                              std::optional<std::uint64_t> seed) {
+  TrainingPlan plan;
+  pb::TrainingConfig& config = plan.config;
+  ParseTextProto(ReadFile(path), path, &config);
+  pb::Scenario scenario_overrides;
+  if (!preset_name.empty()) {
+    const pb::Preset* preset = FindPreset(config, preset_name);
+    if (!preset) throw InputError(path + ": no preset '" + preset_name + "' (presets: " + PresetNames(config) + ")");
+    config.mutable_ga()->MergeFrom(preset->ga());
+    config.mutable_hill_climbing()->MergeFrom(preset->hill_climbing());
+    scenario_overrides = preset->scenario();
+  }
+  config.clear_presets();
+  if (seed) config.set_seed(*seed);
+  ResolveGa(*config.mutable_ga(), path);
+  ResolveHillClimbing(*config.mutable_hill_climbing(), path);
+  ResolveDispatch(*config.mutable_dispatch(), path);
+  Require(!config.network().empty(), path, "network", "names no network template");
+  Require(!config.scenario().empty(), path, "scenario", "names no scenario");
+  if (config.name().empty()) config.set_name("run");
+
+  const std::string dir = DirectoryOf(path);
+  const auto network = LoadNetwork(JoinPath(dir, config.network()));
+  pb::Scenario scenario = ParseTextProtoFile<pb::Scenario>(JoinPath(dir, config.scenario()));
+  scenario.MergeFrom(scenario_overrides);
+  pb::RunDefinition& d = plan.definition;
+  d.set_name(config.name());
+  *d.mutable_network() = NetworkToProto(*network, /*inline_files=*/true);
+  *d.mutable_scenario() = ResolveScenario(scenario, JoinPath(dir, config.scenario()));
+  d.set_evaluation_seed(config.evaluation_seed());
+  d.set_genome_length(static_cast<int>(ListGenes(*network).size()));
+  Require(d.genome_length() > 0, path, "network", "the template has no optimised genes");
+  plan.config_hash = Hex64(Fnv1a64(config.SerializeAsString() + d.SerializeAsString()));
+  return plan;
+}
+
+}  // namespace cgnp

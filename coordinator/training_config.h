@@ -1,0 +1,28 @@
+#ifndef CGNP_COORDINATOR_TRAINING_CONFIG_H_
+#define CGNP_COORDINATOR_TRAINING_CONFIG_H_
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "proto/training.pb.h"
+
+namespace cgnp {
+
+// A training config read, with its preset applied and every default filled in, and the run
+// definition workers need: the network template with every file reference inlined and the
+// scenario resolved. Workers never read files.
+struct TrainingPlan {
+  pb::TrainingConfig config;
+  pb::RunDefinition definition;   // run_id is set when the run starts
+  std::string config_hash;        // identifies config + seed + definition, for --resume
+};
+
+// Reads `path` (text format). `preset` names one of its presets ("" for none); `seed`
+// overrides the config's. Throws InputError naming the file and the place.
+TrainingPlan LoadTrainingPlan(const std::string& path, const std::string& preset,
+                              std::optional<std::uint64_t> seed);
+
+}  // namespace cgnp
+
+#endif  // CGNP_COORDINATOR_TRAINING_CONFIG_H_
