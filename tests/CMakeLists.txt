@@ -44,3 +44,18 @@ target_include_directories(cgnp_worker_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(cgnp_worker_tests PRIVATE cgnp_sim GTest::gtest_main)
 target_compile_definitions(cgnp_worker_tests PRIVATE CGNP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(cgnp_worker_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# Tests of `cgnp-worker serve`: the real worker process over DDS on loopback (domains 64-66).
+add_executable(cgnp_worker_service_tests worker/worker_service_test.cc)
+target_link_libraries(cgnp_worker_service_tests PRIVATE cgnp_sim cgnp_dds GTest::gtest_main)
+target_compile_definitions(cgnp_worker_service_tests PRIVATE
+  CGNP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  CGNP_WORKER_BIN="$<TARGET_FILE:cgnp-worker>")
+add_dependencies(cgnp_worker_service_tests cgnp-worker)
+gtest_discover_tests(cgnp_worker_service_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+
+# A smoke run of the simulation benchmark (worker/bench): only that it runs. The benchmark
+# itself is not a test (scripts/bench.sh runs it).
+add_test(NAME cgnp_sim_bench_smoke
+         COMMAND cgnp-sim-bench --benchmark_filter=GoalDefending --benchmark_min_time=0.01)
+set_tests_properties(cgnp_sim_bench_smoke PROPERTIES TIMEOUT 120)

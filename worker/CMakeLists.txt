@@ -15,9 +15,10 @@ add_library(cgnp_sim STATIC
   scenarios/goal_keeper.cc
   scenarios/evaluation.cc
   service/run_evaluator.cc
+  service/worker_service.cc
 )
 target_include_directories(cgnp_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cgnp_sim PUBLIC cgnp box2d::box2d)
+target_link_libraries(cgnp_sim PUBLIC cgnp box2d::box2d cgnp_dds spdlog::spdlog)
 
 add_executable(cgnp-worker
   main.cc
@@ -25,6 +26,7 @@ add_executable(cgnp-worker
   cli/eval_commands.cc
   cli/genome_file.cc
   cli/render_command.cc
+  cli/serve_command.cc
   render/episode_recorder.cc
   render/field_picture.cc
 )

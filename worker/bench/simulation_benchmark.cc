@@ -46,7 +46,7 @@
 // and the overhead full/bare - 1 from this run's measurements (CPU time per evaluation), and
 // the evaluations per second of the 1000-shot Goal Defending scenario with the Pong keeper.
 //
-// Without --benchmark_min_time the program uses 0.3 s per benchmark (a whole run takes
+// Without --benchmark_min_time the program uses 0.5 s per benchmark (a whole run takes
 // well under a minute on two cores); pass any Google Benchmark flag to change it, e.g.
 // --benchmark_filter=GoalDefending, --benchmark_repetitions=3.
 #include <unistd.h>
@@ -59,6 +59,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -88,13 +89,13 @@ constexpr double kSpinLeft = 0.5, kSpinRight = -0.5;
 // Starts reconstructed here must agree with the full run's first recorded frame this closely
 // (mm; one step from rest moves a robot at most ~2 mm).
 constexpr double kStartTolerance = 5;
-constexpr const char* kDefaultMinTime = "0.3";
+constexpr const char* kDefaultMinTime = "0.5";
 
 enum class Kind { kPursuit, kRotation, kDefending, kKeeper };
 
 struct ScenarioInfo {
   Kind kind;
-  const char* bench_name;      // Full/<bench_name>, Bare/<bench_name>
+  const char* bench_name;      // Full/, Bare/ and BareSpin/<bench_name>
   const char* table_name;
   const char* scenario_file;   // relative to the source tree
   const char* network_file;
@@ -618,7 +619,10 @@ class CollectingReporter : public benchmark::BenchmarkReporter {
   void ReportRuns(const std::vector<Run>& runs) override {
     inner_->ReportRuns(runs);
     for (const Run& run : runs) {
-      if (run.error_occurred) continue;
+      if (run.error_occurred) {
+        ++errors_;
+        continue;
+      }
       const std::string name = run.run_name.function_name;
       Result& r = results_[name];
       const double seconds_per_eval = run.cpu_accumulated_time / static_cast<double>(run.iterations);
@@ -631,6 +635,7 @@ class CollectingReporter : public benchmark::BenchmarkReporter {
     }
   }
   void Finalize() override { inner_->Finalize(); }
+  int errors() const { return errors_; }
 
   // CPU seconds per evaluation, or a negative number when the benchmark did not run.
   double SecondsPerEval(const std::string& name) const {
@@ -648,6 +653,7 @@ class CollectingReporter : public benchmark::BenchmarkReporter {
   };
   std::unique_ptr<benchmark::BenchmarkReporter> inner_;
   std::map<std::string, Result> results_;
+  int errors_ = 0;
 };
 
 void PrintSummary(const CollectingReporter& reporter, std::FILE* out) {
@@ -756,5 +762,9 @@ int main(int argc, char** argv) {
   std::fflush(stdout);
   PrintSummary(reporter, format == "json" || format == "csv" ? stderr : stdout);
   benchmark::Shutdown();
+  if (reporter.errors() > 0) {
+    std::fprintf(stderr, "cgnp-sim-bench: %d benchmark(s) failed (ERROR OCCURRED above)\n", reporter.errors());
+    return 1;
+  }
   return 0;
 }

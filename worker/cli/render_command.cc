@@ -42,6 +42,11 @@ double Metric(const Evaluation& e, const std::string& name) {
   return it == e.metrics.end() ? 0.0 : it->second;
 }
 
+std::string DrawnShots(int shown, int shots) {
+  if (shown == shots) return shots == 1 ? "the one shot" : "all " + std::to_string(shots) + " shots";
+  return "the first " + std::to_string(shown) + " of " + std::to_string(shots) + " shots";
+}
+
 // The evaluation, with `recorder` seeing what the picture shows; sets `drawn` to what
 // that is.
 Evaluation Run(const Network& network, const pb::Scenario& scenario, const RenderOptions& options,
@@ -53,7 +58,7 @@ Evaluation Run(const Network& network, const pb::Scenario& scenario, const Rende
       const int shots = scenario.goal_defending().shots();
       const int shown = options.shots > 0 ? shots : std::min(shots, kDrawnShots);
       recorder = TrailRecorder(shown);
-      drawn = "the first " + std::to_string(shown) + " of " + std::to_string(shots) + " shots";
+      drawn = DrawnShots(shown, shots);
       return Evaluate(&network, scenario, seed, &recorder);
     }
     case pb::Scenario::kGoalKeeper: {
@@ -62,7 +67,7 @@ Evaluation Run(const Network& network, const pb::Scenario& scenario, const Rende
       // are those of the full one.
       const int shots = scenario.goal_keeper().shots();
       const int shown = options.shots > 0 ? shots : std::min(shots, kDrawnShots);
-      drawn = "the first " + std::to_string(shown) + " of " + std::to_string(shots) + " shots";
+      drawn = DrawnShots(shown, shots);
       if (shown == shots) return Evaluate(&network, scenario, seed, &recorder);
       pb::Scenario first = scenario;
       first.mutable_goal_keeper()->set_shots(shown);

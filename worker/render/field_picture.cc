@@ -185,13 +185,15 @@ void DrawRobot(cairo_t* cr, const TrailPoint& pose, double strength) {
   cairo_restore(cr);
 }
 
-void DrawBall(cairo_t* cr, const TrailPoint& at, double strength) {
+// The ball at `at`: solid where a piece of its trail ends, a faint disc in an orange ring
+// where one starts.
+void DrawBall(cairo_t* cr, const TrailPoint& at, bool faint) {
   cairo_new_sub_path(cr);
   cairo_arc(cr, at.x_mm, at.y_mm, sim::ball::kRadius, 0, 2 * M_PI);
-  SetColor(cr, kBallTrail, strength);
+  SetColor(cr, kBallTrail, faint ? 0.3 : 1);
   cairo_fill_preserve(cr);
-  SetColor(cr, kBallEdge, strength);
-  SetLineWidthPx(cr, 1);
+  SetColor(cr, faint ? kBallTrail : kBallEdge);
+  SetLineWidthPx(cr, faint ? 1.5 : 1);
   cairo_stroke(cr);
 }
 
@@ -212,12 +214,12 @@ void DrawBodies(cairo_t* cr, const TrailRecorder& trails) {
     if (!trail.empty() && robot_starts.First(trail.first())) DrawRobot(cr, trail.first(), 0.35);
   for (const Trail& trail : trails.balls())
     for (const auto& piece : trail.pieces)
-      if (piece.size() > 1 && ball_starts.First(piece.front())) DrawBall(cr, piece.front(), 0.35);
+      if (piece.size() > 1 && ball_starts.First(piece.front())) DrawBall(cr, piece.front(), true);
   for (const Trail& trail : trails.robots())
     if (!trail.empty() && robot_ends.First(trail.last())) DrawRobot(cr, trail.last(), 1);
   for (const Trail& trail : trails.balls())
     for (const auto& piece : trail.pieces)
-      if (ball_ends.First(piece.back())) DrawBall(cr, piece.back(), 1);
+      if (ball_ends.First(piece.back())) DrawBall(cr, piece.back(), false);
 }
 
 // A short line of `color` and `label` ending at x = `right`; returns where it starts. The
@@ -232,7 +234,7 @@ double LegendEntry(cairo_t* cr, double right, double y, const Rgb& color, bool d
   const double line_right = text_x - 6, line_left = line_right - 28;
   SetColor(cr, color);
   if (dashed) {
-    for (double x = line_left; x < line_right; x += 12) cairo_rectangle(cr, x, y - 5.5, 6, 3);
+    for (double x = line_left; x + 6 <= line_right; x += 11) cairo_rectangle(cr, x, y - 5.5, 6, 3);
   } else {
     cairo_rectangle(cr, line_left, y - 5.5, line_right - line_left, 3);
   }

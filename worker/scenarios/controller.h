@@ -1,6 +1,8 @@
 #ifndef CGNP_WORKER_SCENARIOS_CONTROLLER_H_
 #define CGNP_WORKER_SCENARIOS_CONTROLLER_H_
 
+#include <memory>
+
 #include "cgnp/network.h"
 #include "sim/sensors.h"
 
@@ -11,23 +13,31 @@ namespace cgnp {
 // period is every step). The top network's target is the robot's ball.
 class Controller {
  public:
+  // Runs a copy of `network` of its own.
   Controller(const Network& network, sim::SoccerWorld& world, int robot, int ball)
-      : network_(network), env_(world, robot, ball),
+      : owned_(std::make_unique<Network>(network)), network_(owned_.get()), env_(world, robot, ball),
         period_(world.platform().control_period_steps) {}
+  // Runs `*network` itself, which must outlive it: copies reused from run to run (a copy
+  // with a fuzzy engine is not cheap), reset here to their start node.
+  Controller(Network* network, sim::SoccerWorld& world, int robot, int ball)
+      : network_(network), env_(world, robot, ball), period_(world.platform().control_period_steps) {
+    network_->Reset();
+  }
 
   void Control(long step) {
     if (step % period_ != 0) return;
     ExecutionContext ctx{env_, pb::TARGET_BALL, nullptr, 1};
-    network_.Execute(ctx);
+    network_->Execute(ctx);
   }
 
   // Back to the start node, as before its first execution.
-  void Reset() { network_.Reset(); }
+  void Reset() { network_->Reset(); }
 
   const sim::RobotEnvironment& env() const { return env_; }
 
  private:
-  Network network_;
+  std::unique_ptr<Network> owned_;
+  Network* network_;
   sim::RobotEnvironment env_;
   int period_;
 };

@@ -76,6 +76,7 @@ Evaluation RunTargetPursuit(const Network* network, const pb::Scenario& scenario
   std::vector<PursuitRobot> scored;
   int reached = 0;
   double reach_time_sum = 0;
+  std::vector<std::unique_ptr<Network>> copies;   // one per start, reused by every test
   for (int test = 0; test < p.ball_positions(); ++test) {
     sim::SoccerWorld world(platform);
     std::vector<std::unique_ptr<Controller>> controllers;
@@ -83,7 +84,8 @@ Evaluation RunTargetPursuit(const Network* network, const pb::Scenario& scenario
     for (const Run& run : Runs(p, test, seed)) {
       const int i = world.AddRobot(run.start);
       world.AddBall(run.ball.x, run.ball.y, /*sensor=*/true, i);
-      controllers.push_back(std::make_unique<Controller>(*network, world, i, i));
+      if (copies.size() <= static_cast<size_t>(i)) copies.push_back(std::make_unique<Network>(*network));
+      controllers.push_back(std::make_unique<Controller>(copies[i].get(), world, i, i));
       tracks.push_back(RobotTrack{-1, std::fabs(controllers.back()->env().Read(var::kTargetAngle, pb::TARGET_BALL))});
     }
     int active = static_cast<int>(tracks.size());
