@@ -75,8 +75,8 @@ Evaluation Run(const Network& network, const pb::Scenario& scenario, const Rende
       return Evaluate(&network, scenario, seed);
     }
     case pb::Scenario::kTargetPursuit: {
-      recorder = TrailRecorder(1);   // the first test (ball position) only
       const pb::TargetPursuit& p = scenario.target_pursuit();
+      recorder = TrailRecorder(p.columns() * p.rows() * p.headings());   // the first test's runs
       drawn = "test 1 of " + std::to_string(p.ball_positions()) + ": " +
               std::to_string(p.columns() * p.rows() * p.headings()) + " runs";
       return Evaluate(&network, scenario, seed, &recorder);

@@ -1,7 +1,7 @@
 // Target Pursuit (thesis Section 7.1): robots from a grid of starts, each with four
-// headings, pursue a ball; five tests with different ball positions. Every robot has its
-// own (sensor) ball in its own lane, so no robot disturbs another; a run ends at the robot's
-// first touch of its ball or at the time limit. Scored by Eq. 7.1.
+// headings, pursue a ball; five tests with different ball positions. Every run is
+// independent (a world of its own, with a sensor ball), so no robot disturbs another; a run
+// ends at the robot's first touch of its ball or at the time limit. Scored by Eq. 7.1.
 #include <cmath>
 #include <memory>
 
@@ -63,6 +63,32 @@ struct RobotTrack {
   long steps = 0;
 };
 
+// One robot's run, in a world of its own (robots in one world would cost Box2D a pair
+// test for every two overlapping starts, every step): until it touches its ball or the
+// time limit.
+RobotTrack PursueOnce(Network& network, const Run& run, const sim::PlatformSettings& platform, long limit,
+                      EpisodeRecorder* recorder) {
+  sim::SoccerWorld world(platform);
+  world.AddRobot(run.start);
+  world.AddBall(run.ball.x, run.ball.y, /*sensor=*/true, 0);
+  Controller controller(&network, world, 0, 0);
+  RobotTrack t;
+  t.last_angle = std::fabs(controller.env().Read(var::kTargetAngle, pb::TARGET_BALL));
+  for (long step = 0; step < limit && t.contact_step < 0; ++step) {
+    controller.Control(step);
+    world.Step();
+    if (recorder) recorder->Frame(world);
+    const double angle = std::fabs(controller.env().Read(var::kTargetAngle, pb::TARGET_BALL));
+    t.angle_sum += angle;
+    t.delta_sum += std::max(0.0, angle - t.last_angle);
+    t.last_angle = angle;
+    ++t.steps;
+    if (world.touched(0)) t.contact_step = step + 1;
+  }
+  if (recorder) recorder->Cut();
+  return t;
+}
+
 }  // namespace
 
 Evaluation RunTargetPursuit(const Network* network, const pb::Scenario& scenario, std::uint64_t seed,
@@ -76,41 +102,10 @@ Evaluation RunTargetPursuit(const Network* network, const pb::Scenario& scenario
   std::vector<PursuitRobot> scored;
   int reached = 0;
   double reach_time_sum = 0;
-  std::vector<std::unique_ptr<Network>> copies;   // one per start, reused by every test
-  for (int test = 0; test < p.ball_positions(); ++test) {
-    sim::SoccerWorld world(platform);
-    std::vector<std::unique_ptr<Controller>> controllers;
-    std::vector<RobotTrack> tracks;
+  Network copy(*network);   // one copy, reset for every run
+  for (int test = 0; test < p.ball_positions(); ++test)
     for (const Run& run : Runs(p, test, seed)) {
-      const int i = world.AddRobot(run.start);
-      world.AddBall(run.ball.x, run.ball.y, /*sensor=*/true, i);
-      if (copies.size() <= static_cast<size_t>(i)) copies.push_back(std::make_unique<Network>(*network));
-      controllers.push_back(std::make_unique<Controller>(copies[i].get(), world, i, i));
-      tracks.push_back(RobotTrack{-1, std::fabs(controllers.back()->env().Read(var::kTargetAngle, pb::TARGET_BALL))});
-    }
-    int active = static_cast<int>(tracks.size());
-    for (long step = 0; step < limit && active > 0; ++step) {
-      for (size_t i = 0; i < tracks.size(); ++i)
-        if (tracks[i].contact_step < 0) controllers[i]->Control(step);
-      world.Step();
-      if (recorder) recorder->Frame(world);
-      for (size_t i = 0; i < tracks.size(); ++i) {
-        RobotTrack& t = tracks[i];
-        if (t.contact_step >= 0) continue;
-        const double angle = std::fabs(controllers[i]->env().Read(var::kTargetAngle, pb::TARGET_BALL));
-        t.angle_sum += angle;
-        t.delta_sum += std::max(0.0, angle - t.last_angle);
-        t.last_angle = angle;
-        ++t.steps;
-        if (world.touched(static_cast<int>(i))) {
-          t.contact_step = step + 1;
-          world.robot(static_cast<int>(i)).SetEnabled(false);
-          --active;
-        }
-      }
-    }
-    if (recorder) recorder->Cut();
-    for (const RobotTrack& t : tracks) {
+      const RobotTrack t = PursueOnce(copy, run, platform, limit, recorder);
       const long steps = std::max(1L, t.steps);
       scored.push_back(PursuitRobot{
           static_cast<double>(t.contact_step < 0 ? limit : t.contact_step) / limit,
@@ -122,7 +117,6 @@ Evaluation RunTargetPursuit(const Network* network, const pb::Scenario& scenario
         reach_time_sum += t.contact_step * sim::kStepSeconds;
       }
     }
-  }
   const PursuitScore score = ScorePursuit(scored);
   Evaluation e;
   e.fitness = score.fitness;
