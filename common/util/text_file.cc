@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -51,6 +52,23 @@ std::string DirectoryOf(const std::string& path) {
 std::string JoinPath(const std::string& base_dir, const std::string& relative) {
   if (relative.empty() || relative.front() == '/' || base_dir.empty()) return relative;
   return base_dir + "/" + relative;
+}
+
+std::string ExpandEnvironment(const std::string& text, const std::string& where) {
+  std::string out;
+  size_t i = 0;
+  while (i < text.size()) {
+    const size_t open = text.find("${", i);
+    if (open == std::string::npos) break;
+    const size_t close = text.find('}', open);
+    if (close == std::string::npos) break;
+    const std::string name = text.substr(open + 2, close - open - 2);
+    const char* value = std::getenv(name.c_str());
+    if (!value) throw InputError(where + ": ${" + name + "} is not set");
+    out += text.substr(i, open - i) + value;
+    i = close + 1;
+  }
+  return out + text.substr(i);
 }
 
 }  // namespace cgnp

@@ -20,6 +20,10 @@ std::string DirectoryOf(const std::string& path);
 // `relative` resolved against `base_dir`, unless it is absolute.
 std::string JoinPath(const std::string& base_dir, const std::string& relative);
 
+// `text` with every ${NAME} replaced by the environment variable NAME. Throws InputError
+// ("<where>: ${NAME} is not set") for a variable that is not set.
+std::string ExpandEnvironment(const std::string& text, const std::string& where);
+
 }  // namespace cgnp
 
 #endif  // CGNP_UTIL_TEXT_FILE_H_

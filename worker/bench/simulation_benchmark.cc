@@ -11,33 +11,40 @@
 //                        network, no sensor read and no objective: the same robots at the same
 //                        starts, the same balls (sensor or not) at the same places, and every
 //                        robot driven by the wheel commands its network gave in the full run,
-//                        replayed from memory (SetWheels before each step). Where the scenario
-//                        changes the world between steps, the bare run makes the same change
-//                        at the same step: it disables each pursuit robot after the step of
-//                        its touch, places the keeper and the ball for every shot
+//                        replayed from memory (SetWheels before each step). The pursuit's
+//                        runs are replayed as the scenario makes them: each in a world of its
+//                        own (one robot, its sensor ball in lane 0), one after another in the
+//                        same order, each ending after exactly as many steps as the full run's
+//                        (its first touch or the time limit). Where the scenario changes the
+//                        world between steps, the bare run makes the same change at the same
+//                        step: it places the keeper and the ball for every shot
 //                        (cgnp::DrawShots, sim::PlaceBall), holds the ball through the keeper
 //                        scenario's displacement grace and ends every shot after exactly as
 //                        many steps as the full run's shot took. So it does the very same
-//                        physics work: before timing, one replay is checked to end every test
-//                        and shot with the bodies exactly (bit for bit) where the full run
-//                        left them. This is the reference of the overhead table.
+//                        physics work: before timing, one replay is checked to end every
+//                        pursuit run, rotation run and shot with the bodies exactly (bit for
+//                        bit) where the full run left them, and every pursuit run with its
+//                        robot's first touch at its last step (or none, at the time limit) as
+//                        in the full run. This is the reference of the overhead table.
 //   BareSpin/<Scenario>  the same, but every robot spins in place with the fixed command
 //                        (0.5, -0.5) instead of replaying. For information only: Box2D's cost
 //                        depends on how the bodies move (a spinning robot's 11 fixtures leave
 //                        their broad-phase boxes every step, a robot at rest costs little), so
 //                        a fixed command does not do the same physics work as the networks.
 //
-// The schedules (steps per test and shot, touches, commands) come from one full evaluation
-// recorded through an EpisodeRecorder before timing (SoccerWorld::wheels reads the commands).
+// The schedules (steps per pursuit run and shot, touches, commands) come from one full
+// evaluation recorded through an EpisodeRecorder before timing (SoccerWorld::wheels reads the
+// commands).
 //
 // What is counted, per evaluation:
 //   world_steps  SoccerWorld::Step calls (one b2World::Step each, with the per-body friction
 //                and drive);
-//   robot_steps  robots advanced by those steps: in the pursuit, each robot counts from the
-//                first step until (and including) the step of its touch, after which it is
-//                disabled (its own track's step count); in the rotation, robots x steps; in
-//                the goal scenarios one keeper, so robot_steps = world_steps = the
-//                evaluation's `iterations` metric (shots plus displacement holds).
+//   robot_steps  robots advanced by those steps: in the pursuit, one robot per world, so
+//                robot_steps = world_steps = the sum of the runs' steps (each from the
+//                first step until, and including, the step of its touch or the time
+//                limit); in the rotation, robots x steps; in the goal scenarios one
+//                keeper, so robot_steps = world_steps = the evaluation's `iterations`
+//                metric (shots plus displacement holds).
 // Full and bare runs of a scenario count exactly the same steps (checked), so the ratio of
 // their times per evaluation is the ratio of their times per step. Counters are rates over
 // CPU time (benchmark::Counter::kIsRate); "s/robot_step" is the inverse rate.
@@ -118,11 +125,12 @@ std::string SourcePath(const char* relative) { return std::string(CGNP_SOURCE_DI
 
 using Wheels = std::pair<double, double>;
 
-// One stretch between recorder Cuts (a pursuit test; the whole rotation; a goal shot).
+// One stretch between recorder Cuts (a pursuit run; the whole rotation; a goal shot).
 struct Segment {
   long frames = 0;
   int robots = 0;
   std::vector<long> enabled_frames;     // per robot: frames in which it was enabled
+  std::vector<long> first_touch;        // per robot: the first frame with touched(i), 0: none
   std::vector<sim::Pose> first_poses;   // robots after the first step
   std::vector<sim::Point> balls;        // balls after the first step
   std::vector<Wheels> wheels;           // [frame * robots + robot]: the command of each step
@@ -155,6 +163,7 @@ class ScheduleRecorder : public EpisodeRecorder {
     if (s.frames == 0) {
       s.robots = world.robot_count();
       s.enabled_frames.assign(world.robot_count(), 0);
+      s.first_touch.assign(world.robot_count(), 0);
       for (int i = 0; i < world.robot_count(); ++i) s.first_poses.push_back(sim::PoseOf(world.robot(i)));
       for (int i = 0; i < balls; ++i) {
         const b2Vec2 p = world.ball(i).GetPosition();
@@ -164,6 +173,7 @@ class ScheduleRecorder : public EpisodeRecorder {
     ++s.frames;
     for (int i = 0; i < world.robot_count(); ++i) {
       if (world.robot(i).IsEnabled()) ++s.enabled_frames[i];
+      if (world.touched(i) && s.first_touch[i] == 0) s.first_touch[i] = s.frames;
       s.wheels.push_back(world.wheels(i));
     }
     s.last.clear();
@@ -203,14 +213,15 @@ double Metric(const Evaluation& e, const char* name) {
 
 // ---- The bare worlds ----------------------------------------------------------------------
 
-// A pursuit test: robot i starts at starts[i] with its sensor ball at `ball`, and is disabled
-// after the steps listed in disable_at (1-based).
-struct PursuitTest {
-  std::vector<sim::Pose> starts;
+// A pursuit run, in a world of its own: the robot starts at `start` with its sensor ball (lane
+// 0) at `ball` and makes `steps` steps; `touched`: the last of them is its first touch of the
+// ball (else the run ended at the time limit without one).
+struct PursuitRun {
+  sim::Pose start;
   sim::Point ball;
   long steps = 0;
-  std::vector<std::vector<int>> disable_at;   // per step: robots disabled after it
-  std::vector<Wheels> wheels;                 // [step * robots + robot]
+  bool touched = false;
+  std::vector<Wheels> wheels;                 // per step
 };
 
 // A goal shot: optional hold (the keeper displaced to `displaced`, the ball kept still for
@@ -231,13 +242,14 @@ struct Case {
   long world_steps = 0;
   long robot_steps = 0;
   // Bare set-ups.
-  std::vector<PursuitTest> pursuit;
+  std::vector<PursuitRun> pursuit;         // tests in order, each test's runs in Runs() order
   std::vector<sim::Pose> rotation_starts;
   std::vector<Wheels> rotation_wheels;     // [step * robots + robot]
   sim::Pose keeper_start;
   std::vector<BareShot> shots;
   std::vector<Wheels> keeper_wheels;       // per step, shots and holds in order
-  // The full run's bodies at the end of every test or shot (bare replays must match).
+  // The full run's bodies at the end of every pursuit run, rotation or shot (bare replays
+  // must match).
   std::vector<std::vector<b2Transform>> ends;
 };
 
@@ -274,33 +286,49 @@ bool BallInGoal(const sim::Point& ball) {
   return ball.x < -sim::field::kHalfLength - sim::ball::kRadius && std::fabs(ball.y) < sim::field::kGoalHalfMouth;
 }
 
+// One recorder segment per run (target_pursuit.cc cuts after each): the tests in order,
+// within a test the runs in the order of Runs() (columns, rows, headings).
 void BuildPursuit(Case& c, ScheduleRecorder& rec) {
   static constexpr sim::Point kBallPositions[5] = {{0, 0}, {-550, -450}, {550, 450}, {-550, 450}, {550, -450}};
   const pb::TargetPursuit& p = c.scenario.target_pursuit();
-  Require(static_cast<int>(rec.segments.size()) == p.ball_positions(), "number of pursuit tests");
+  const long limit = std::lround(p.time_limit_s() / sim::kStepSeconds);
+  std::vector<std::vector<sim::Pose>> starts;
+  size_t runs = 0;
   for (int test = 0; test < p.ball_positions(); ++test) {
-    Segment& s = rec.segments[test];
-    PursuitTest t;
-    t.ball = kBallPositions[test];
-    t.starts = PursuitStarts(p, t.ball);
-    t.steps = s.frames;
-    Require(t.starts.size() == s.first_poses.size(), "robots per pursuit test");
-    t.disable_at.assign(t.steps + 1, {});
-    for (size_t i = 0; i < t.starts.size(); ++i) {
-      Require(Distance({s.first_poses[i].x_mm, s.first_poses[i].y_mm}, t.starts[i].x_mm, t.starts[i].y_mm) <
-                  kStartTolerance, "pursuit start of robot " + std::to_string(i));
-      Require(Distance(s.balls[i], t.ball.x, t.ball.y) < 1e-3, "pursuit ball position");
-      Require(s.enabled_frames[i] >= 1 && s.enabled_frames[i] <= t.steps, "pursuit robot track");
-      if (s.enabled_frames[i] < t.steps) t.disable_at[s.enabled_frames[i]].push_back(static_cast<int>(i));
-      c.robot_steps += s.enabled_frames[i];
-    }
-    t.wheels = std::move(s.wheels);
-    c.ends.push_back(s.last);
-    c.world_steps += t.steps;
-    c.pursuit.push_back(std::move(t));
+    starts.push_back(PursuitStarts(p, kBallPositions[test]));
+    runs += starts.back().size();
   }
-  Require(Metric(c.reference, "runs") == static_cast<double>(p.ball_positions() * c.pursuit[0].starts.size()),
-          "pursuit runs");
+  Require(rec.segments.size() == runs, "one recorder segment per pursuit run");
+  size_t k = 0;
+  long reached = 0;
+  for (int test = 0; test < p.ball_positions(); ++test)
+    for (size_t i = 0; i < starts[test].size(); ++i, ++k) {
+      Segment& s = rec.segments[k];
+      const std::string run = "pursuit test " + std::to_string(test) + " run " + std::to_string(i);
+      PursuitRun r;
+      r.start = starts[test][i];
+      r.ball = kBallPositions[test];
+      r.steps = s.frames;
+      Require(s.robots == 1 && s.first_poses.size() == 1 && s.balls.size() == 1 && s.last.size() == 2,
+              "one robot and one ball in the world of " + run);
+      Require(Distance({s.first_poses[0].x_mm, s.first_poses[0].y_mm}, r.start.x_mm, r.start.y_mm) <
+                  kStartTolerance, "start of " + run);
+      Require(Distance(s.balls[0], r.ball.x, r.ball.y) < 1e-3, "ball position of " + run);
+      Require(s.enabled_frames[0] == r.steps, "robot enabled throughout " + run);
+      Require(r.steps >= 1 && r.steps <= limit, "steps of " + run);
+      // A run ends at the robot's first touch of its ball or at the time limit.
+      r.touched = s.first_touch[0] != 0;
+      Require(r.touched ? s.first_touch[0] == r.steps : r.steps == limit, "end of " + run);
+      reached += r.touched;
+      r.wheels = std::move(s.wheels);
+      Require(static_cast<long>(r.wheels.size()) == r.steps, "one command per step of " + run);
+      c.ends.push_back(s.last);
+      c.world_steps += r.steps;
+      c.pursuit.push_back(std::move(r));
+    }
+  c.robot_steps = c.world_steps;   // one robot per world
+  Require(Metric(c.reference, "runs") == static_cast<double>(runs), "pursuit runs");
+  Require(Metric(c.reference, "reached") == static_cast<double>(reached), "pursuit runs that reached the ball");
 }
 
 void BuildRotation(Case& c, ScheduleRecorder& rec) {
@@ -422,29 +450,29 @@ void BuildKeeper(Case& c, ScheduleRecorder& rec) {
 // How the bare robots are driven.
 enum class Drive { kReplay, kSpin };
 
-// Called with the world at the end of every test or shot (null while timing).
+// Called with the world at the end of every pursuit run, rotation or shot (null while timing).
 using EndCheck = std::function<void(const sim::SoccerWorld&, int balls)>;
 
 // The bare runs: world set-up and stepping only. Each returns the steps it made (checked).
 long BarePursuit(const Case& c, Drive drive, const EndCheck* check) {
   long steps = 0;
-  for (const PursuitTest& t : c.pursuit) {
+  for (size_t k = 0; k < c.pursuit.size(); ++k) {
+    const PursuitRun& r = c.pursuit[k];
     sim::SoccerWorld world(c.platform);
-    for (const sim::Pose& start : t.starts) {
-      const int i = world.AddRobot(start);
-      world.AddBall(t.ball.x, t.ball.y, /*sensor=*/true, i);
-      world.SetWheels(i, kSpinLeft, kSpinRight);
-    }
-    const int robots = world.robot_count();
-    const Wheels* wheels = t.wheels.data();
-    for (long s = 1; s <= t.steps; ++s) {
-      if (drive == Drive::kReplay)
-        for (int i = 0; i < robots; ++i, ++wheels) world.SetWheels(i, wheels->first, wheels->second);
+    world.AddRobot(r.start);
+    world.AddBall(r.ball.x, r.ball.y, /*sensor=*/true, 0);
+    world.SetWheels(0, kSpinLeft, kSpinRight);
+    const Wheels* wheels = r.wheels.data();
+    for (long s = 1; s <= r.steps; ++s, ++wheels) {
+      if (drive == Drive::kReplay) world.SetWheels(0, wheels->first, wheels->second);
       world.Step();
-      for (int i : t.disable_at[s]) world.robot(i).SetEnabled(false);
+      // The run's end, as in the full run: its first touch at its last step, or none.
+      if (check)
+        Require(world.touched(0) == (s == r.steps && r.touched),
+                "touch of pursuit run " + std::to_string(k) + " at step " + std::to_string(s) + " in the replay");
     }
-    steps += t.steps;
-    if (check) (*check)(world, robots);
+    steps += r.steps;
+    if (check) (*check)(world, 1);
   }
   return steps;
 }

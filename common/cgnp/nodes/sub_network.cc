@@ -22,7 +22,7 @@ Network BuildNested(const pb::SubNetwork& proto, const BuildContext& ctx) {
   if (ctx.depth >= kMaxFileDepth)
     throw InputError(ctx.Where() + ".network.file: more than " + std::to_string(kMaxFileDepth) +
                      " nested file references (a cycle?)");
-  const std::string path = JoinPath(ctx.base_dir, proto.file());
+  const std::string path = JoinPath(ctx.base_dir, ExpandEnvironment(proto.file(), ctx.Where() + ".network.file"));
   BuildContext inner{path, "", DirectoryOf(path), ctx.depth + 1};
   pb::Network file_proto;
   try {
