@@ -15,6 +15,19 @@ namespace {
 
 constexpr auto kPoll = std::chrono::milliseconds(100);
 
+std::string GuidText(const dds_guid_t& guid) {
+  return std::string(reinterpret_cast<const char*>(guid.v), sizeof guid.v);
+}
+
+// The GUID of the participant of the writer behind `publication` (as `reader` matched it).
+std::string ParticipantOf(dds_entity_t reader, dds_instance_handle_t publication) {
+  dds_builtintopic_endpoint_t* endpoint = dds_get_matched_publication_data(reader, publication);
+  if (!endpoint) return "";
+  const std::string key = GuidText(endpoint->participant_key);
+  dds_builtintopic_free_endpoint(endpoint);
+  return key;
+}
+
 std::string NewRunId(const std::string& name) {
   std::random_device device;
   const std::uint64_t nonce = (static_cast<std::uint64_t>(device()) << 32) ^ device();
@@ -80,6 +93,7 @@ void DdsDispatcher::ReadStatus() {
     w.alive = s.alive;
     if (s.alive && !s.build_fingerprint.empty()) {
       w.status = s;
+      if (w.participant.empty()) w.participant = ParticipantOf(status_reader_.get(), s.publication_handle);
       w.usable = s.build_fingerprint == kBuildFingerprint && s.protocol_version == cgnp_PROTOCOL_VERSION &&
                  s.capacity > 0;
       if (!w.usable && ignored_.insert(s.worker_id).second)
@@ -113,6 +127,10 @@ void DdsDispatcher::Accept(const dds::ResultMsg& r, const std::string& worker, s
                            size_t& done) {
   auto w = workers_.find(worker);
   if (w != workers_.end()) w->second.in_flight.erase(r.task_id);   // its slot is free again
+  if (r.ok && !std::isfinite(r.fitness)) {
+    ++malformed_;
+    return;   // as if never received: the deadline sends the task elsewhere
+  }
   const auto found = index_of_.find(r.task_id);
   if (found == index_of_.end()) {
     ++unknown_task_;
@@ -123,10 +141,6 @@ void DdsDispatcher::Accept(const dds::ResultMsg& r, const std::string& worker, s
   if (t.done) {
     ++duplicates_;
     return;
-  }
-  if (r.ok && !std::isfinite(r.fitness)) {
-    ++malformed_;
-    return;   // as if never received: the deadline sends it elsewhere
   }
   slowest_evaluation_s_ = std::max(slowest_evaluation_s_, r.seconds);
   if (!r.ok) {
@@ -188,12 +202,27 @@ void DdsDispatcher::CheckDeadlines() {
     }
 }
 
+std::set<std::string> DdsDispatcher::MatchedTaskReaders() const {
+  std::set<std::string> matched;
+  dds_instance_handle_t handles[256];
+  const dds_return_t n = dds_get_matched_subscriptions(task_writer_.get(), handles, 256);
+  for (dds_return_t i = 0; i < n && i < 256; ++i) {
+    dds_builtintopic_endpoint_t* endpoint = dds_get_matched_subscription_data(task_writer_.get(), handles[i]);
+    if (!endpoint) continue;
+    matched.insert(GuidText(endpoint->participant_key));
+    dds_builtintopic_free_endpoint(endpoint);
+  }
+  return matched;
+}
+
 void DdsDispatcher::Dispatch() {
+  if (pending_.empty()) return;
+  const std::set<std::string> matched = MatchedTaskReaders();
   bool sent = true;
   while (sent && !pending_.empty()) {
     sent = false;
     for (auto& [id, w] : workers_) {
-      if (!w.alive || !w.usable || pending_.empty()) continue;
+      if (!w.alive || !w.usable || pending_.empty() || !matched.count(w.participant)) continue;
       const int free = w.status.capacity - static_cast<int>(w.in_flight.size());
       if (free <= 0) continue;
       dds::TaskBatchMsg batch{id, run_id_, content_hash_, {}};

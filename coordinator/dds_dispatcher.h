@@ -21,7 +21,7 @@ namespace cgnp {
 //   - workers advertise themselves on cgnp_worker_status; only those whose build
 //     fingerprint and protocol version match the coordinator's are used (the others are
 //     logged once, with the reason);
-//   - each task goes to one worker, in batches of at most batch_size, never more than the
+//   - each task goes to one worker, once the worker's task reader is matched, in batches of at most batch_size, never more than the
 //     worker's advertised capacity at once, round-robin so every worker gets work; a worker
 //     that joins mid-generation is used on the next pass (within 0.1 s);
 //   - a worker that dies, is stopped or cut off (its status instance loses liveliness, after
@@ -53,6 +53,7 @@ class DdsDispatcher : public Evaluator {
     dds::WorkerStatusMsg status;
     bool alive = false;
     bool usable = false;            // matching fingerprint and protocol
+    std::string participant;        // its participant's GUID, to see its task reader matched
     std::set<std::uint64_t> in_flight;   // ids of tasks it holds, of this call or earlier ones
   };
   struct TaskState {
@@ -71,6 +72,9 @@ class DdsDispatcher : public Evaluator {
   void Requeue(std::uint64_t task_id, const char* why);
   void CheckDeadlines();
   void Dispatch();
+  // Participants whose task readers our task writer has matched: tasks written to a worker
+  // before that would be lost (the topic is volatile).
+  std::set<std::string> MatchedTaskReaders() const;
   void WaitForWork(Clock::time_point& waiting_since);
   double Deadline() const;
 

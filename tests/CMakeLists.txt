@@ -59,3 +59,17 @@ gtest_discover_tests(cgnp_worker_service_tests DISCOVERY_TIMEOUT 60 PROPERTIES T
 add_test(NAME cgnp_sim_bench_smoke
          COMMAND cgnp-sim-bench --benchmark_filter=GoalDefending --benchmark_min_time=0.01)
 set_tests_properties(cgnp_sim_bench_smoke PROPERTIES TIMEOUT 120)
+
+# Coordinator and workers as real processes over real DDS on loopback.
+add_executable(cgnp_integration_tests
+  integration/harness.cc
+  integration/distributed_training_test.cc
+  integration/malformed_samples_test.cc
+)
+target_link_libraries(cgnp_integration_tests PRIVATE cgnp_dds cgnp GTest::gtest_main)
+target_compile_definitions(cgnp_integration_tests PRIVATE
+  CGNP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  CGNP_WORKER_BIN="$<TARGET_FILE:cgnp-worker>"
+  CGNP_COORDINATOR_BIN="$<TARGET_FILE:cgnp-coordinator>")
+add_dependencies(cgnp_integration_tests cgnp-worker cgnp-coordinator)
+gtest_discover_tests(cgnp_integration_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 240)

@@ -178,6 +178,7 @@ std::vector<WorkerStatusMsg> TakeWorkerStatus(dds_entity_t reader) {
         WorkerStatusMsg m;
         m.worker_id = s.worker_id ? s.worker_id : "";
         m.alive = Alive(info);
+        m.publication_handle = info.publication_handle;
         if (info.valid_data) {
           m.host = s.host;
           m.pid = s.pid;

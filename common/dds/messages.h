@@ -62,6 +62,7 @@ struct WorkerStatusMsg {
   std::string build_fingerprint;
   int protocol_version = 0;
   bool alive = true;
+  dds_instance_handle_t publication_handle = 0;   // of the writer that sent it (sample info)
 };
 
 struct ProgressMsg {

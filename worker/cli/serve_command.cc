@@ -146,6 +146,8 @@ void AddServeCommand(CLI::App& app, Command& chosen) {
   cmd->add_flag("--test-noop-evaluation", options->test_noop_evaluation, "Fitness = sum of the genome, no simulation")
       ->group("");
   cmd->add_flag("--test-wrong-fitness", options->test_wrong_fitness, "Report every fitness + 1")->group("");
+  cmd->add_flag("--test-fail-tasks", options->test_fail_tasks, "Every task gives an error result")->group("");
+  cmd->add_option("--test-fingerprint", options->test_fingerprint, "Advertise this build fingerprint")->group("");
   cmd->callback([options, &chosen] { chosen = [options] { return RunServe(*options); }; });
 }
 

@@ -100,6 +100,7 @@ struct WorkerService::Shared {
   int hang_after = 0;
   bool noop = false;
   bool wrong_fitness = false;
+  bool fail_tasks = false;
   std::shared_ptr<spdlog::logger> log;
 
   // Under `mutex`: the next job, round-robin over the runs.
@@ -145,6 +146,10 @@ struct WorkerService::Shared {
       r.error = std::string("evaluation failed: ") + e.what();
     }
     if (wrong_fitness && r.ok) r.fitness += 1.0;
+    if (fail_tasks) {
+      r.ok = false;
+      r.error = "--test-fail-tasks: this worker fails every task";
+    }
     return r;
   }
 
@@ -180,7 +185,7 @@ WorkerService::WorkerService(WorkerOptions options, std::shared_ptr<spdlog::logg
   if (options_.domain < 0 || options_.domain > 232) throw InputError("--domain: must be 0..232");
   if (options_.worker_id.empty()) options_.worker_id = DefaultWorkerId();
   host_ = HostName();
-  fingerprint_ = kBuildFingerprint;
+  fingerprint_ = options_.test_fingerprint.empty() ? kBuildFingerprint : options_.test_fingerprint;
   protocol_version_ = cgnp_PROTOCOL_VERSION;
 
   dds_config_ = dds::SelectDdsConfig(options_.dds_config);
@@ -221,6 +226,7 @@ WorkerService::WorkerService(WorkerOptions options, std::shared_ptr<spdlog::logg
   shared_->hang_after = options_.test_hang_after;
   shared_->noop = options_.test_noop_evaluation;
   shared_->wrong_fitness = options_.test_wrong_fitness;
+  shared_->fail_tasks = options_.test_fail_tasks;
   shared_->log = log_;
   if (options_.test_crash_after > 0) log_->warn("--test-crash-after {}: will kill itself", options_.test_crash_after);
   if (options_.test_hang_after > 0) log_->warn("--test-hang-after {}: one evaluation will hang", options_.test_hang_after);

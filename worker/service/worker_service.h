@@ -29,6 +29,8 @@ struct WorkerOptions {
   int test_hang_after = 0;    // the thread that takes the N-th task blocks forever
   bool test_noop_evaluation = false;  // no simulation: ok, fitness = sum of the genome's values
   bool test_wrong_fitness = false;    // every ok result's fitness + 1.0 (a lying worker)
+  bool test_fail_tasks = false;       // every task gives an error result
+  std::string test_fingerprint;       // advertise this build fingerprint instead of its own
 };
 
 // "host:pid:random hex".

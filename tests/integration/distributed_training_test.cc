@@ -1,0 +1,257 @@
+// Coordinator and workers as real processes over real DDS on loopback (each test on its
+// own domain, so tests run in parallel). Faults are triggered by events (a worker's N-th
+// task, a worker holding tasks), never by sleeps; the assertions are on outcomes: the run
+// ends, its outputs equal the in-process run's, the dispatch counted what happened.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "dds/dds_config.h"
+#include "dds/messages.h"
+#include "dds/topics.h"
+#include "harness.h"
+
+namespace cgnp::testing {
+namespace {
+
+using std::chrono::seconds;
+
+// The smoke run (configs/smoke.textproto) with dispatch settings for tests: a 1 s
+// reassignment bound, so stuck tasks move quickly.
+std::string WriteConfig(const TempDir& dir, const std::string& name, int seed = 1,
+                        const std::string& dispatch = "reassign_bound_s: 1 no_worker_timeout_s: 60") {
+  const std::string path = dir / (name + ".textproto");
+  std::ofstream(path) << "name: \"" << name << "\"\n"
+                      << "network: \"" << SourcePath("configs/networks/goal_defending.textproto") << "\"\n"
+                      << "scenario: \"" << SourcePath("configs/scenarios/smoke_goal_defending.textproto") << "\"\n"
+                      << "seed: " << seed << "\nevaluation_seed: 7\n"
+                      << "ga { population: 16 generations: 4 }\n"
+                      << "hill_climbing { top_fraction: 0.125 max_rounds: 2 }\n"
+                      << "dispatch { " << dispatch << " }\n";
+  return path;
+}
+
+// The in-process run of a config: the reference every distributed run must equal.
+RunOutputs InProcess(const std::string& config, const TempDir& dir, const std::string& name) {
+  const std::string out = dir / ("in_process_" + name);
+  Process p({CoordinatorBinary(), "train", "--config", config, "--out", out, "--in-process", "--threads", "2"},
+            dir / ("in_process_" + name + ".log"));
+  EXPECT_EQ(p.Wait(seconds(120)), 0);
+  return ReadOutputs(out);
+}
+
+nlohmann::json Summary(const std::string& out) { return nlohmann::json::parse(ReadText(out + "/summary.json")); }
+
+void ExpectSameOutputs(const RunOutputs& a, const RunOutputs& b) {
+  EXPECT_FALSE(a.best.empty());
+  EXPECT_EQ(a.best, b.best);
+  EXPECT_EQ(a.generations, b.generations);
+  EXPECT_EQ(a.summary, b.summary);
+}
+
+class DistributedTrainingTest : public ::testing::Test {
+ protected:
+  // Each test its own domain: workers serve every run on their domain.
+  int Domain() const { return TestDomain(); }
+  TempDir dir_;
+};
+
+TEST_F(DistributedTrainingTest, LocalWorkersMatchTheInProcessRun) {
+  const std::string config = WriteConfig(dir_, "smoke");
+  const std::string out = dir_ / "dds";
+  Process coordinator(TrainCommand(config, out, Domain(), {"--local-workers", "2"}), dir_ / "coordinator.log");
+  ASSERT_EQ(coordinator.Wait(seconds(120)), 0) << ReadText(dir_ / "coordinator.log");
+  ExpectSameOutputs(ReadOutputs(out), InProcess(config, dir_, "smoke"));
+  EXPECT_EQ(Summary(out)["workers_seen"], 2);
+}
+
+TEST_F(DistributedTrainingTest, ThreeWorkersStartedByHand) {
+  const std::string config = WriteConfig(dir_, "smoke");
+  std::vector<Process> workers;
+  for (int i = 0; i < 3; ++i) workers.emplace_back(WorkerCommand(Domain()), dir_ / ("worker" + std::to_string(i) + ".log"));
+  const std::string out = dir_ / "dds";
+  Process coordinator(TrainCommand(config, out, Domain()), dir_ / "coordinator.log");
+  ASSERT_EQ(coordinator.Wait(seconds(120)), 0) << ReadText(dir_ / "coordinator.log");
+  ExpectSameOutputs(ReadOutputs(out), InProcess(config, dir_, "smoke"));
+  EXPECT_EQ(Summary(out)["workers_seen"], 3);
+}
+
+TEST_F(DistributedTrainingTest, AWorkerKilledMidGenerationLosesNoWork) {
+  const std::string config = WriteConfig(dir_, "smoke");
+  Process steady(WorkerCommand(Domain()), dir_ / "steady.log");
+  Process doomed(WorkerCommand(Domain(), {"--test-crash-after", "20"}), dir_ / "doomed.log");   // SIGKILLs itself
+  const std::string out = dir_ / "dds";
+  Process coordinator(TrainCommand(config, out, Domain()), dir_ / "coordinator.log");
+  ASSERT_EQ(coordinator.Wait(seconds(120)), 0) << ReadText(dir_ / "coordinator.log");
+  EXPECT_FALSE(doomed.running());
+  ExpectSameOutputs(ReadOutputs(out), InProcess(config, dir_, "smoke"));
+  EXPECT_GE(Summary(out)["dispatch"]["reassignments"], 1);
+}
+
+TEST_F(DistributedTrainingTest, AHungEvaluationThreadIsCaughtByTheDeadline) {
+  const std::string config = WriteConfig(dir_, "smoke");
+  Process steady(WorkerCommand(Domain()), dir_ / "steady.log");
+  Process stuck(WorkerCommand(Domain(), {"--test-hang-after", "10"}), dir_ / "stuck.log");
+  const std::string out = dir_ / "dds";
+  Process coordinator(TrainCommand(config, out, Domain()), dir_ / "coordinator.log");
+  ASSERT_EQ(coordinator.Wait(seconds(120)), 0) << ReadText(dir_ / "coordinator.log");
+  EXPECT_TRUE(stuck.running());   // alive on DDS the whole time: only the deadline saw it
+  ExpectSameOutputs(ReadOutputs(out), InProcess(config, dir_, "smoke"));
+  EXPECT_GE(Summary(out)["dispatch"]["reassignments"], 1);
+  EXPECT_TRUE(FileContains(dir_ / "coordinator.log", "giving it to another worker"));
+}
+
+// A test-side DDS participant on the test's domain, to watch workers and runs.
+class Observer {
+ public:
+  explicit Observer(int domain) {
+    dds::SelectDdsConfig(LoopbackConfig());
+    participant_ = dds::CreateParticipant(domain);
+    status_topic_ = dds::CreateTopic(participant_.get(), dds::TopicKind::kWorkerStatus);
+    status_reader_ = dds::CreateReader(participant_.get(), status_topic_.get(), dds::TopicKind::kWorkerStatus);
+  }
+  // The latest status of every worker seen.
+  const std::map<std::string, dds::WorkerStatusMsg>& Workers() {
+    for (const auto& s : dds::TakeWorkerStatus(status_reader_.get()))
+      if (!s.build_fingerprint.empty() || !s.alive) {
+        auto& w = workers_[s.worker_id];
+        if (!s.build_fingerprint.empty()) w = s;
+        w.alive = s.alive;
+      }
+    return workers_;
+  }
+  dds_entity_t participant() const { return participant_.get(); }
+
+ private:
+  dds::Entity participant_, status_topic_, status_reader_;
+  std::map<std::string, dds::WorkerStatusMsg> workers_;
+};
+
+TEST_F(DistributedTrainingTest, AStoppedWorkersTasksGoToOthers) {
+  const std::string config = WriteConfig(dir_, "smoke");
+  Observer observer(Domain());
+  Process steady(WorkerCommand(Domain(), {"--worker-id", "steady"}), dir_ / "steady.log");
+  Process frozen(WorkerCommand(Domain(), {"--worker-id", "frozen"}), dir_ / "frozen.log");
+  const std::string out = dir_ / "dds";
+  Process coordinator(TrainCommand(config, out, Domain()), dir_ / "coordinator.log");
+  // Stop it once it holds tasks: the event, not a time.
+  ASSERT_TRUE(WaitFor([&] {
+    const auto& w = observer.Workers();
+    const auto it = w.find("frozen");
+    return it != w.end() && it->second.in_hand > 0;
+  }, seconds(60)));
+  frozen.Signal(SIGSTOP);
+  ASSERT_EQ(coordinator.Wait(seconds(120)), 0) << ReadText(dir_ / "coordinator.log");
+  ExpectSameOutputs(ReadOutputs(out), InProcess(config, dir_, "smoke"));
+  EXPECT_GE(Summary(out)["dispatch"]["reassignments"], 1);
+  frozen.Signal(SIGCONT);
+}
+
+TEST_F(DistributedTrainingTest, AWorkerThatJoinsMidRunGetsWork) {
+  const std::string config = WriteConfig(dir_, "smoke");
+  Process first(WorkerCommand(Domain(), {"--worker-id", "first"}), dir_ / "first.log");
+  const std::string out = dir_ / "dds";
+  Process coordinator(TrainCommand(config, out, Domain()), dir_ / "coordinator.log");
+  ASSERT_TRUE(WaitFor([&] { return FileContains(dir_ / "coordinator.log", "ga               1/"); }, seconds(60)));
+  Process late(WorkerCommand(Domain(), {"--worker-id", "late"}), dir_ / "late.log");
+  ASSERT_EQ(coordinator.Wait(seconds(120)), 0) << ReadText(dir_ / "coordinator.log");
+  ExpectSameOutputs(ReadOutputs(out), InProcess(config, dir_, "smoke"));
+  EXPECT_EQ(Summary(out)["workers_seen"], 2);
+}
+
+TEST_F(DistributedTrainingTest, AKilledCoordinatorResumesBitIdentical) {
+  const std::string config = WriteConfig(dir_, "smoke");
+  Process worker_a(WorkerCommand(Domain()), dir_ / "a.log");
+  Process worker_b(WorkerCommand(Domain()), dir_ / "b.log");
+  const std::string out = dir_ / "dds";
+  {
+    Process coordinator(TrainCommand(config, out, Domain()), dir_ / "first.log");
+    ASSERT_TRUE(WaitFor([&] { return FileContains(dir_ / "first.log", "ga               2/"); }, seconds(60)));
+    coordinator.Signal(SIGKILL);
+    coordinator.Wait(seconds(10));
+  }
+  // Without --resume the folder is refused.
+  Process refused(TrainCommand(config, out, Domain()), dir_ / "refused.log");
+  EXPECT_EQ(refused.Wait(seconds(30)), 2);
+  Process resumed(TrainCommand(config, out, Domain(), {"--resume"}), dir_ / "resumed.log");
+  ASSERT_EQ(resumed.Wait(seconds(120)), 0) << ReadText(dir_ / "resumed.log");
+  ExpectSameOutputs(ReadOutputs(out), InProcess(config, dir_, "smoke"));
+}
+
+TEST_F(DistributedTrainingTest, SigintWritesACheckpointAndSaysHowToResume) {
+  const std::string config = WriteConfig(dir_, "smoke");
+  Process worker(WorkerCommand(Domain()), dir_ / "w.log");
+  const std::string out = dir_ / "dds";
+  Process coordinator(TrainCommand(config, out, Domain()), dir_ / "first.log");
+  ASSERT_TRUE(WaitFor([&] { return FileContains(dir_ / "first.log", "ga               1/"); }, seconds(60)));
+  coordinator.Signal(SIGINT);
+  EXPECT_EQ(coordinator.Wait(seconds(30)), 130);
+  EXPECT_TRUE(FileContains(dir_ / "first.log", "--resume"));
+  Process resumed(TrainCommand(config, out, Domain(), {"--resume"}), dir_ / "resumed.log");
+  ASSERT_EQ(resumed.Wait(seconds(120)), 0) << ReadText(dir_ / "resumed.log");
+  ExpectSameOutputs(ReadOutputs(out), InProcess(config, dir_, "smoke"));
+}
+
+TEST_F(DistributedTrainingTest, TwoRunsShareOneDomainAndItsWorkers) {
+  const std::string a = WriteConfig(dir_, "run_a");
+  const std::string b = WriteConfig(dir_, "run_b", 5);
+  Process w1(WorkerCommand(Domain()), dir_ / "w1.log");
+  Process w2(WorkerCommand(Domain()), dir_ / "w2.log");
+  Process run_a(TrainCommand(a, dir_ / "a", Domain()), dir_ / "a.log");
+  Process run_b(TrainCommand(b, dir_ / "b", Domain()), dir_ / "b.log");
+  ASSERT_EQ(run_a.Wait(seconds(120)), 0) << ReadText(dir_ / "a.log");
+  ASSERT_EQ(run_b.Wait(seconds(120)), 0) << ReadText(dir_ / "b.log");
+  ExpectSameOutputs(ReadOutputs(dir_ / "a"), InProcess(a, dir_, "a"));
+  ExpectSameOutputs(ReadOutputs(dir_ / "b"), InProcess(b, dir_, "b"));
+  EXPECT_EQ(Summary(dir_ / "a")["workers_seen"], 2);   // both runs were served by both workers
+  EXPECT_EQ(Summary(dir_ / "b")["workers_seen"], 2);
+}
+
+TEST_F(DistributedTrainingTest, WithNoWorkerTheCoordinatorGivesUpWithStatus3) {
+  const std::string config = WriteConfig(dir_, "lonely", 1, "no_worker_timeout_s: 2");
+  Process coordinator(TrainCommand(config, dir_ / "out", Domain()), dir_ / "coordinator.log");
+  EXPECT_EQ(coordinator.Wait(seconds(60)), 3);
+  EXPECT_TRUE(FileContains(dir_ / "coordinator.log", "waiting for workers"));
+  EXPECT_EQ(Summary(dir_ / "out")["status"], "failed");
+}
+
+TEST_F(DistributedTrainingTest, WorkersOfAnotherBuildAreIgnoredWithTheReason) {
+  const std::string config = WriteConfig(dir_, "picky", 1, "no_worker_timeout_s: 3");
+  Process stranger(WorkerCommand(Domain(), {"--test-fingerprint", "another build"}), dir_ / "stranger.log");
+  Process coordinator(TrainCommand(config, dir_ / "out", Domain()), dir_ / "coordinator.log");
+  EXPECT_EQ(coordinator.Wait(seconds(60)), 3);
+  EXPECT_TRUE(FileContains(dir_ / "coordinator.log", "ignoring worker"));
+  EXPECT_TRUE(FileContains(dir_ / "coordinator.log", "another build"));
+}
+
+TEST_F(DistributedTrainingTest, ATaskFailingThreeTimesStopsTheRunWithStatus3) {
+  const std::string config = WriteConfig(dir_, "failing");
+  Process broken(WorkerCommand(Domain(), {"--test-fail-tasks"}), dir_ / "broken.log");
+  Process coordinator(TrainCommand(config, dir_ / "out", Domain()), dir_ / "coordinator.log");
+  EXPECT_EQ(coordinator.Wait(seconds(60)), 3);
+  EXPECT_TRUE(FileContains(dir_ / "coordinator.log", "failed 3 times"));
+}
+
+TEST_F(DistributedTrainingTest, NoWorkerHoldsMoreThanItsCapacity) {
+  const std::string config = WriteConfig(dir_, "smoke");
+  Observer observer(Domain());
+  Process w1(WorkerCommand(Domain(), {"--worker-id", "w1"}), dir_ / "w1.log");
+  Process w2(WorkerCommand(Domain(), {"--worker-id", "w2", "--threads", "2"}), dir_ / "w2.log");
+  Process coordinator(TrainCommand(config, dir_ / "out", Domain()), dir_ / "coordinator.log");
+  int over = 0, busy = 0;
+  while (coordinator.running()) {
+    for (const auto& [id, w] : observer.Workers()) {
+      over += w.in_hand > w.capacity;
+      busy += w.in_hand > 0;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  EXPECT_EQ(coordinator.Wait(seconds(5)), 0);
+  EXPECT_GT(busy, 0);
+  EXPECT_EQ(over, 0);
+}
+
+}  // namespace
+}  // namespace cgnp::testing

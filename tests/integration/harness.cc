@@ -1,0 +1,153 @@
+#include "harness.h"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+extern char** environ;
+
+namespace cgnp::testing {
+
+std::string SourcePath(const std::string& relative) { return std::string(CGNP_SOURCE_DIR) + "/" + relative; }
+std::string LoopbackConfig() { return SourcePath("configs/dds/loopback.xml"); }
+std::string CoordinatorBinary() { return CGNP_COORDINATOR_BIN; }
+std::string WorkerBinary() { return CGNP_WORKER_BIN; }
+
+int TestDomain() {
+  const ::testing::UnitTest& unit = *::testing::UnitTest::GetInstance();
+  const ::testing::TestInfo* current = unit.current_test_info();
+  int index = 0;
+  for (int s = 0; s < unit.total_test_suite_count(); ++s) {
+    const ::testing::TestSuite& suite = *unit.GetTestSuite(s);
+    for (int t = 0; t < suite.total_test_count(); ++t, ++index) {
+      const ::testing::TestInfo& info = *suite.GetTestInfo(t);
+      if (current && std::string(info.test_suite_name()) == current->test_suite_name() &&
+          std::string(info.name()) == current->name())
+        return 100 + index;
+    }
+  }
+  return 99;
+}
+
+TempDir::TempDir() {
+  char pattern[] = "/tmp/cgnp_it.XXXXXX";
+  if (!::mkdtemp(pattern)) throw std::runtime_error("mkdtemp failed");
+  path_ = pattern;
+}
+
+TempDir::~TempDir() {
+  std::error_code ignored;
+  std::filesystem::remove_all(path_, ignored);
+}
+
+Process::Process(std::vector<std::string> argv, const std::string& log) {
+  std::vector<char*> args;
+  for (auto& a : argv) args.push_back(a.data());
+  args.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
+  posix_spawnattr_setpgroup(&attr, 0);
+  const int rc = posix_spawn(&pid_, args[0], &actions, &attr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  posix_spawnattr_destroy(&attr);
+  if (rc != 0) throw std::runtime_error("cannot start " + argv[0]);
+}
+
+Process::Process(Process&& other) noexcept
+    : pid_(std::exchange(other.pid_, -1)), reaped_(other.reaped_), status_(other.status_) {}
+
+Process::~Process() {
+  if (pid_ <= 0) return;
+  ::kill(-pid_, SIGCONT);
+  ::kill(-pid_, SIGKILL);
+  if (!reaped_) ::waitpid(pid_, &status_, 0);
+}
+
+void Process::Signal(int sig) const { ::kill(pid_, sig); }
+
+bool Process::running() {
+  if (reaped_) return false;
+  if (::waitpid(pid_, &status_, WNOHANG) == pid_) reaped_ = true;
+  return !reaped_;
+}
+
+int Process::Wait(std::chrono::seconds timeout) {
+  if (!WaitFor([this] { return !running(); }, timeout)) return -1;
+  if (WIFEXITED(status_)) return WEXITSTATUS(status_);
+  if (WIFSIGNALED(status_)) return 128 + WTERMSIG(status_);
+  return -1;
+}
+
+bool WaitFor(const std::function<bool()>& condition, std::chrono::seconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (condition()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return condition();
+}
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+bool FileContains(const std::string& path, const std::string& needle) {
+  return ReadText(path).find(needle) != std::string::npos;
+}
+
+int CountInFile(const std::string& path, const std::string& needle) {
+  const std::string text = ReadText(path);
+  int n = 0;
+  for (size_t at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1)) ++n;
+  return n;
+}
+
+RunOutputs ReadOutputs(const std::string& out_dir) {
+  RunOutputs o;
+  o.best = ReadText(out_dir + "/best.textproto");
+  std::istringstream csv(ReadText(out_dir + "/generations.csv"));
+  for (std::string line; std::getline(csv, line);) o.generations += line.substr(0, line.rfind(',')) + "\n";
+  const std::string summary = ReadText(out_dir + "/summary.json");
+  if (!summary.empty()) {
+    nlohmann::json j = nlohmann::json::parse(summary);
+    for (const char* timing : {"wall_seconds", "workers_seen", "dispatch"}) j.erase(timing);
+    o.summary = j.dump();
+  }
+  return o;
+}
+
+std::vector<std::string> TrainCommand(const std::string& config, const std::string& out, int domain,
+                                      std::vector<std::string> extra) {
+  std::vector<std::string> cmd = {CoordinatorBinary(), "train", "--config", config, "--out", out,
+                                  "--domain", std::to_string(domain), "--dds-config", LoopbackConfig()};
+  cmd.insert(cmd.end(), extra.begin(), extra.end());
+  return cmd;
+}
+
+std::vector<std::string> WorkerCommand(int domain, std::vector<std::string> extra) {
+  std::vector<std::string> cmd = {WorkerBinary(), "serve", "--threads", "1", "--domain", std::to_string(domain),
+                                  "--dds-config", LoopbackConfig()};
+  cmd.insert(cmd.end(), extra.begin(), extra.end());
+  return cmd;
+}
+
+}  // namespace cgnp::testing

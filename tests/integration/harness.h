@@ -1,0 +1,86 @@
+#ifndef CGNP_TESTS_INTEGRATION_HARNESS_H_
+#define CGNP_TESTS_INTEGRATION_HARNESS_H_
+
+// Real processes over real DDS on loopback, for the integration tests: start coordinators
+// and workers, wait for events in their logs or on DDS, compare outputs. Every process runs
+// in its own process group and is killed (after SIGCONT) when its handle goes, so a failing
+// test leaves nothing behind.
+#include <signal.h>
+#include <sys/types.h>
+
+#include <chrono>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace cgnp::testing {
+
+std::string SourcePath(const std::string& relative);
+std::string LoopbackConfig();   // configs/dds/loopback.xml, absolute
+
+// A folder removed with everything in it when the object goes.
+class TempDir {
+ public:
+  TempDir();
+  ~TempDir();
+  const std::string& path() const { return path_; }
+  std::string operator/(const std::string& name) const { return path_ + "/" + name; }
+
+ private:
+  std::string path_;
+};
+
+class Process {
+ public:
+  // Starts argv[0] with the rest as arguments; stdout and stderr go to `log` (appended).
+  Process(std::vector<std::string> argv, const std::string& log);
+  ~Process();
+  Process(Process&& other) noexcept;
+  Process(const Process&) = delete;
+
+  pid_t pid() const { return pid_; }
+  void Signal(int sig) const;
+  // Waits for the exit; returns the exit status (128 + signal when killed), or -1 on timeout.
+  int Wait(std::chrono::seconds timeout);
+  bool running();
+
+ private:
+  pid_t pid_ = -1;
+  bool reaped_ = false;
+  int status_ = 0;
+};
+
+// Polls `condition` every 20 ms until it holds or `timeout` passes; returns whether it held.
+bool WaitFor(const std::function<bool()>& condition, std::chrono::seconds timeout);
+
+std::string ReadText(const std::string& path);
+bool FileContains(const std::string& path, const std::string& needle);
+// Occurrences of `needle` in the file.
+int CountInFile(const std::string& path, const std::string& needle);
+
+// The outputs of a run that must agree between any two runs of one config and seed:
+// best.textproto as it is, generations.csv without its seconds column, summary.json
+// without wall_seconds, workers_seen and dispatch.
+struct RunOutputs {
+  std::string best;
+  std::string generations;
+  std::string summary;
+};
+RunOutputs ReadOutputs(const std::string& out_dir);
+
+// A DDS domain of the running test's own: 100 + the test's index among every test of this
+// binary, so that tests running at once (ctest -j) never share one.
+int TestDomain();
+
+std::string CoordinatorBinary();
+std::string WorkerBinary();
+
+// Common command lines. `extra` is appended.
+std::vector<std::string> TrainCommand(const std::string& config, const std::string& out, int domain,
+                                      std::vector<std::string> extra = {});
+std::vector<std::string> WorkerCommand(int domain, std::vector<std::string> extra = {});
+
+}  // namespace cgnp::testing
+
+#endif  // CGNP_TESTS_INTEGRATION_HARNESS_H_
