@@ -1,20 +1,67 @@
 #!/usr/bin/env bash
-# The main job: trains the goal keeper. Installs what it needs (as root; otherwise prints the
-# install command), builds, and runs.
+# The main job: trains the goal keeper stage by stage, as the thesis did (Chapter 7), and
+# writes a report. Installs what it needs (as root; otherwise prints the install command),
+# builds, then runs every stage over DDS with local workers (coordinator and workers as
+# separate processes, on the loopback-only DDS config).
 #
-# Until the coordinator lands (issue 4) this builds everything and shows the networks the
-# pipeline starts from: the thesis's four networks, imported, with their solution spaces.
+#   ./scripts/train.sh                      the quick pipeline, into runs/quick
+#   ./scripts/train.sh --preset thesis      the thesis's population sizes and generations
+#   ./scripts/train.sh --out DIR            somewhere else
+#   ./scripts/train.sh --retrain keeper     train that stage again (or: all)
+#   ./scripts/train.sh --local-workers N    workers to start here (default: 2)
+#   ./scripts/train.sh --workers-elsewhere  start none here: use the workers on the domain
+#   ./scripts/train.sh --domain N           DDS domain (default 0)
+#
+# Stages: pursuit, rotation, defending, keeper (trained with displacements and the
+# goal-entry penalty), keeper_thesis_conditions (as the thesis trained it). Each stage's
+# best network feeds the keeper stages. A stage already finished is not trained again; an
+# interrupted one resumes from its checkpoint.
 set -euo pipefail
 source "$(dirname "$0")/lib/setup.sh"
 
-cgnp_ensure_packages
-cgnp_build "$CGNP_ROOT/build"
-worker="$CGNP_ROOT/build/bin/cgnp-worker"
-
-echo "Built $worker."
-echo "The training pipeline (coordinator + workers over DDS) is not built yet; it will run:"
-echo "  pursuit -> rotation -> defending -> keeper, each stage training on the one before."
-for f in "$CGNP_ROOT"/configs/thesis/appendix_*.xml; do
-  echo "  $(basename "$f"):" $("$worker" describe --network "$f" |
-    grep -E '^  "(node_count|gene_count|solution_space)"' | tr -d '",')
+preset=quick
+out=""
+retrain=""
+local_workers=2
+domain=0
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --preset) preset=$2; shift 2 ;;
+    --out) out=$2; shift 2 ;;
+    --retrain) retrain=$2; shift 2 ;;
+    --local-workers) local_workers=$2; shift 2 ;;
+    --workers-elsewhere) local_workers=0; shift ;;
+    --domain) domain=$2; shift 2 ;;
+    -h|--help) sed -n '2,20p' "$0"; exit 0 ;;
+    *) echo "train.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
+  esac
 done
+out=${out:-$CGNP_ROOT/runs/$preset}
+stages="pursuit rotation defending keeper keeper_thesis_conditions"
+case " $stages all " in *" ${retrain:-all} "*) ;; *) echo "train.sh: --retrain: no stage '$retrain' (stages: $stages, all)" >&2; exit 2 ;; esac
+
+cgnp_ensure_packages
+cgnp_build "$CGNP_ROOT/build" >/dev/null
+coordinator="$CGNP_ROOT/build/bin/cgnp-coordinator"
+mkdir -p "$out"
+out=$(cd "$out" && pwd)
+export CGNP_STAGES="$out"   # the keeper templates load the trained stages from here
+
+started=$(date +%s)
+for stage in $stages; do
+  dir="$out/$stage"
+  config="$CGNP_ROOT/configs/stages/$stage.textproto"
+  if [ "$retrain" = all ] || [ "$retrain" = "$stage" ]; then rm -rf "$dir"; fi
+  if [ -f "$dir/summary.json" ] && grep -q '"status": "done"' "$dir/summary.json"; then
+    echo "== $stage: already trained ($dir; --retrain $stage to train it again)"
+  else
+    mode=()
+    if [ -f "$dir/checkpoint.pb" ]; then mode=(--resume); echo "== $stage: resuming from $dir/checkpoint.pb"
+    else mode=(--force); echo "== $stage: training ($preset) into $dir"; fi
+    "$coordinator" train --config "$config" --preset "$preset" --out "$dir" --domain "$domain" \
+      --local-workers "$local_workers" "${mode[@]}"
+  fi
+  "$coordinator" report --stage-dir "$dir" --stage "$stage" --config "$config" --preset "$preset"
+done
+"$coordinator" report --pipeline-dir "$out"
+echo "== done in $(( $(date +%s) - started )) s: $out/report.md"

@@ -21,13 +21,14 @@ using std::chrono::seconds;
 // The smoke run (configs/smoke.textproto) with dispatch settings for tests: a 1 s
 // reassignment bound, so stuck tasks move quickly.
 std::string WriteConfig(const TempDir& dir, const std::string& name, int seed = 1,
-                        const std::string& dispatch = "reassign_bound_s: 1 no_worker_timeout_s: 60") {
+                        const std::string& dispatch = "reassign_bound_s: 1 no_worker_timeout_s: 60",
+                        int generations = 4) {
   const std::string path = dir / (name + ".textproto");
   std::ofstream(path) << "name: \"" << name << "\"\n"
                       << "network: \"" << SourcePath("configs/networks/goal_defending.textproto") << "\"\n"
                       << "scenario: \"" << SourcePath("configs/scenarios/smoke_goal_defending.textproto") << "\"\n"
                       << "seed: " << seed << "\nevaluation_seed: 7\n"
-                      << "ga { population: 16 generations: 4 }\n"
+                      << "ga { population: 16 generations: " << generations << " }\n"
                       << "hill_climbing { top_fraction: 0.125 max_rounds: 2 }\n"
                       << "dispatch { " << dispatch << " }\n";
   return path;
@@ -251,6 +252,24 @@ TEST_F(DistributedTrainingTest, NoWorkerHoldsMoreThanItsCapacity) {
   EXPECT_EQ(coordinator.Wait(seconds(5)), 0);
   EXPECT_GT(busy, 0);
   EXPECT_EQ(over, 0);
+}
+
+TEST_F(DistributedTrainingTest, AMonitorStartedLateSeesTheRun) {
+  // Long enough (60 generations) that it is still running when the monitor looks.
+  const std::string config = WriteConfig(dir_, "watched", 1, "reassign_bound_s: 1", 60);
+  Process worker(WorkerCommand(Domain()), dir_ / "worker.log");
+  Process coordinator(TrainCommand(config, dir_ / "out", Domain()), dir_ / "coordinator.log");
+  ASSERT_TRUE(WaitFor([&] { return FileContains(dir_ / "coordinator.log", "ga               1/"); }, seconds(60)));
+  Process monitor({CoordinatorBinary(), "monitor", "--once", "--json", "--timeout", "20", "--domain",
+                   std::to_string(Domain()), "--dds-config", LoopbackConfig()},
+                  dir_ / "monitor.json");
+  ASSERT_EQ(monitor.Wait(seconds(60)), 0) << ReadText(dir_ / "monitor.json");
+  const nlohmann::json runs = nlohmann::json::parse(ReadText(dir_ / "monitor.json"));
+  ASSERT_EQ(runs.size(), 1u);
+  EXPECT_EQ(runs[0]["name"], "watched");
+  EXPECT_GE(runs[0]["generation"], 1);
+  EXPECT_EQ(runs[0]["generations"], 60);
+  EXPECT_EQ(coordinator.Wait(seconds(120)), 0);
 }
 
 }  // namespace
