@@ -43,6 +43,7 @@ add_library(cgnp STATIC
   cgnp/nodes/if_statement.cc
   cgnp/nodes/set_wheels.cc
   cgnp/nodes/fuzzy_logic.cc
+  cgnp/nodes/fuzzy_fast_path.cc
   cgnp/nodes/sub_network.cc
   cgnp/nodes/branch.cc
 )

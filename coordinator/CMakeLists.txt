@@ -10,13 +10,25 @@ add_library(cgnp_coordinator STATIC
   dds_dispatcher.cc
   dds_training.cc
   local_workers.cc
+  report/fitness_plot.cc
+  report/heldout.cc
+  report/markdown.cc
+  report/network_dot.cc
+  report/pipeline_report.cc
+  report/stage.cc
+  report/stage_report.cc
+  report/stage_run.cc
 )
 target_include_directories(cgnp_coordinator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cgnp_coordinator PUBLIC cgnp_sim cgnp_dds spdlog::spdlog)
+target_link_libraries(cgnp_coordinator PUBLIC cgnp_sim cgnp_dds cgnp_render spdlog::spdlog PkgConfig::CAIRO)
 
 add_executable(cgnp-coordinator
   main.cc
   train_command.cc
   monitor_command.cc
+  report_command.cc
 )
 target_link_libraries(cgnp-coordinator PRIVATE cgnp_coordinator CLI11::CLI11)
+
+# The dispatch benchmark (cgnp-dispatch-bench).
+add_subdirectory(bench)

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include "monitor_command.h"
+#include "report_command.h"
 #include "train_command.h"
 #include "util/input_error.h"
 
@@ -36,6 +37,9 @@ int main(int argc, char** argv) {
   mon->add_option("--domain", monitor.domain, "DDS domain id (default 0)")->check(CLI::Range(0, 232));
   mon->add_option("--dds-config", monitor.dds_config, "Cyclone DDS config (default: configs/dds/loopback.xml)");
 
+  cgnp::ReportOptions report;
+  CLI::App* rep = cgnp::AddReportCommand(app, report);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -45,6 +49,7 @@ int main(int argc, char** argv) {
   if (seed_option->count() > 0) train.seed = seed;
   try {
     if (cmd->parsed()) return cgnp::RunTrain(train);
+    if (rep->parsed()) return cgnp::RunReport(report);
     return cgnp::RunMonitor(monitor);
   } catch (const cgnp::InputError& e) {
     std::cerr << "cgnp-coordinator: " << e.what() << "\n";

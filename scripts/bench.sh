@@ -1,14 +1,51 @@
 #!/usr/bin/env bash
-# Builds the project (build/) and runs the simulation benchmark, cgnp-sim-bench: the four
-# scenarios' full evaluations against bare Box2D stepping of the same worlds, then a table
-# of the overhead and the Goal Defending evaluations per second (worker/bench/).
-#   ./scripts/bench.sh                                 every benchmark, 0.5 s each (< 1 min)
+# Builds the project (build/, or $CGNP_BUILD_DIR) and runs its benchmarks:
+#
+#   ./scripts/bench.sh [FLAGS]              the simulation benchmark, cgnp-sim-bench: the four
+#                                           scenarios' full evaluations against bare Box2D
+#                                           stepping of the same worlds, then a table of the
+#                                           overhead and the Goal Defending evaluations per
+#                                           second (worker/bench/); 0.5 s each (< 1 min)
 #   ./scripts/bench.sh --benchmark_filter=GoalDefending
 #   ./scripts/bench.sh --benchmark_repetitions=3       steadier numbers, three times as long
-# Every argument goes to cgnp-sim-bench (Google Benchmark's --benchmark_* flags).
+#       FLAGS go to cgnp-sim-bench (Google Benchmark's --benchmark_* flags).
+#
+#   ./scripts/bench.sh --dispatch [FLAGS]   the dispatch benchmark, cgnp-dispatch-bench
+#                                           (coordinator/bench/), about a minute:
+#       1. raw Cyclone DDS round trips of TaskBatch / ResultBatch samples to an echo process;
+#       2. dispatch capacity: tasks/s of DdsDispatcher::EvaluateAll over 2 worker processes
+#          with a no-op evaluation, at the defaults (batch_size 16, capacity 2 x threads), at
+#          batch_size 1, and with workers started with --capacity N, beside the raw figures;
+#       3. efficiency: Goal Defending evaluations/s on 2 local workers over DDS against
+#          in-process threads, the ratio DDS / in-process, and a bit-for-bit check of the
+#          results (exit status 1 when they differ).
+#       FLAGS go to cgnp-dispatch-bench: --quick (tiny), --part raw|dispatch|efficiency,
+#       --domain D (uses D..D+3, within 200..219; default 210), --capacity N (repeatable),
+#       --tasks N, --genomes N, --shots N; --help lists them all. Every participant uses
+#       configs/dds/loopback.xml (--dds-config): loopback only.
+#
+#   ./scripts/bench.sh --all                both, with their default settings.
 set -euo pipefail
 source "$(dirname "$0")/lib/setup.sh"
 
+build=${CGNP_BUILD_DIR:-$CGNP_ROOT/build}
+mode=sim
+case "${1:-}" in
+  --dispatch) mode=dispatch; shift ;;
+  --all) mode=all; shift ;;
+esac
+
 cgnp_ensure_packages
-cgnp_build "$CGNP_ROOT/build"
-exec "$CGNP_ROOT/build/bin/cgnp-sim-bench" "$@"
+cgnp_build "$build"
+case "$mode" in
+  sim) exec "$build/bin/cgnp-sim-bench" "$@" ;;
+  dispatch) exec "$build/bin/cgnp-dispatch-bench" --dds-config "$CGNP_ROOT/configs/dds/loopback.xml" "$@" ;;
+  all)
+    if [ $# -gt 0 ]; then
+      echo "bench.sh: --all takes no further flags (use --dispatch FLAGS or the simulation flags alone)" >&2
+      exit 2
+    fi
+    "$build/bin/cgnp-sim-bench"
+    echo
+    exec "$build/bin/cgnp-dispatch-bench" --dds-config "$CGNP_ROOT/configs/dds/loopback.xml" ;;
+esac

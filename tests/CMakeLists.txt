@@ -9,8 +9,9 @@ add_executable(cgnp_common_tests
   common/network_io_test.cc
   common/thesis_xml_test.cc
   common/example_trace_test.cc
+  common/fuzzy_fast_path_test.cc
 )
-target_link_libraries(cgnp_common_tests PRIVATE cgnp GTest::gtest_main GTest::gmock)
+target_link_libraries(cgnp_common_tests PRIVATE cgnp PkgConfig::FUZZYLITE GTest::gtest_main GTest::gmock)
 target_compile_definitions(cgnp_common_tests PRIVATE CGNP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(cgnp_common_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
@@ -59,6 +60,14 @@ gtest_discover_tests(cgnp_worker_service_tests DISCOVERY_TIMEOUT 60 PROPERTIES T
 add_test(NAME cgnp_sim_bench_smoke
          COMMAND cgnp-sim-bench --benchmark_filter=GoalDefending --benchmark_min_time=0.01)
 set_tests_properties(cgnp_sim_bench_smoke PROPERTIES TIMEOUT 120)
+
+# A smoke run of the dispatch benchmark (coordinator/bench) at tiny sizes, on DDS domains
+# 216-219 over loopback: that it runs and that DDS and in-process results agree bit for bit.
+# The benchmark itself is not a test (scripts/bench.sh --dispatch runs it).
+add_test(NAME cgnp_dispatch_bench_smoke
+         COMMAND cgnp-dispatch-bench --quick --domain 216
+                 --dds-config ${PROJECT_SOURCE_DIR}/configs/dds/loopback.xml)
+set_tests_properties(cgnp_dispatch_bench_smoke PROPERTIES TIMEOUT 120)
 
 # Coordinator and workers as real processes over real DDS on loopback.
 add_executable(cgnp_integration_tests

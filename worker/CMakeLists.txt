@@ -20,6 +20,15 @@ add_library(cgnp_sim STATIC
 target_include_directories(cgnp_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cgnp_sim PUBLIC cgnp box2d::box2d cgnp_dds spdlog::spdlog)
 
+# Pictures of the field and of episodes (cairo): `cgnp-worker render`, `cgnp-coordinator report`.
+add_library(cgnp_render STATIC
+  render/episode_recorder.cc
+  render/field_picture.cc
+  render/episode_picture.cc
+)
+target_include_directories(cgnp_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(cgnp_render PUBLIC cgnp_sim PkgConfig::CAIRO)
+
 add_executable(cgnp-worker
   main.cc
   cli/network_commands.cc
@@ -27,11 +36,9 @@ add_executable(cgnp-worker
   cli/genome_file.cc
   cli/render_command.cc
   cli/serve_command.cc
-  render/episode_recorder.cc
-  render/field_picture.cc
 )
 target_include_directories(cgnp-worker PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cgnp-worker PRIVATE cgnp_sim CLI11::CLI11 PkgConfig::CAIRO)
+target_link_libraries(cgnp-worker PRIVATE cgnp_sim cgnp_render CLI11::CLI11 PkgConfig::CAIRO)
 
 # The simulation benchmark (cgnp-sim-bench).
 add_subdirectory(bench)

@@ -86,16 +86,35 @@ void FuzzyLogic::BindVariables() {
   }
   left_ = engine_->getOutputVariable("LeftWheel");
   right_ = engine_->getOutputVariable("RightWheel");
+  fast_ = FuzzyFastPath::Compile(*engine_);
+  const auto& outputs = engine_->outputVariables();
+  for (size_t i = 0; i < outputs.size(); ++i) {
+    if (outputs[i] == left_) left_index_ = static_cast<int>(i);
+    if (outputs[i] == right_) right_index_ = static_cast<int>(i);
+  }
 }
 
 int FuzzyLogic::Execute(ExecutionContext& ctx) {
   const bool mirror = proto_.mirror_left_targets() && ctx.Read(var::kTargetAngle) < 0;
-  for (auto& [input, id] : inputs_) {
-    const double value = ctx.Read(id);
-    input->setValue(mirror && id == var::kTargetAngle ? std::fabs(value) : value);
+  double left = 0, right = 0;
+  if (fast_) {
+    in_.clear();
+    for (auto& [input, id] : inputs_) {
+      const double value = ctx.Read(id);
+      in_.push_back(mirror && id == var::kTargetAngle ? std::fabs(value) : value);
+    }
+    fast_->Process(in_, out_);
+    left = std::isfinite(out_[left_index_]) ? out_[left_index_] : 0.0;
+    right = std::isfinite(out_[right_index_]) ? out_[right_index_] : 0.0;
+  } else {
+    for (auto& [input, id] : inputs_) {
+      const double value = ctx.Read(id);
+      input->setValue(mirror && id == var::kTargetAngle ? std::fabs(value) : value);
+    }
+    engine_->process();
+    left = Speed(left_);
+    right = Speed(right_);
   }
-  engine_->process();
-  const double left = Speed(left_), right = Speed(right_);
   if (mirror) ctx.env.SetWheels(right, left);
   else ctx.env.SetWheels(left, right);
   return 0;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "cgnp/node_types.h"
+#include "cgnp/nodes/fuzzy_fast_path.h"
 
 namespace fl {
 class Engine;
@@ -44,6 +45,10 @@ class FuzzyLogic : public Node {
   std::vector<std::pair<fl::InputVariable*, VariableId>> inputs_;
   fl::OutputVariable* left_ = nullptr;
   fl::OutputVariable* right_ = nullptr;
+  // The same arithmetic without fuzzylite's bookkeeping, when the engine allows it.
+  std::unique_ptr<FuzzyFastPath> fast_;
+  int left_index_ = 0, right_index_ = 0;
+  mutable std::vector<double> in_, out_;   // scratch for fast_
 };
 
 }  // namespace cgnp

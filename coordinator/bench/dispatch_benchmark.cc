@@ -1,0 +1,843 @@
+// cgnp-dispatch-bench: what dispatching over DDS costs, as ratios measured in one run (not
+// timed tests: it fails only when results are wrong, never on a target).
+//
+//   1. Raw Cyclone DDS. The same samples the trainer sends, TaskBatch (13-gene genomes) and
+//      ResultBatch, written by a participant of this process and echoed by another process
+//      with its own participant (this binary with --echo: it answers every TaskBatch with
+//      one ResultBatch, fitness = sum of the genome), on the project's topics and QoS
+//      (common/dds/topics.cc) through the project's sample conversions (common/dds/
+//      messages.cc). Per payload (16 and 1 tasks per sample): the round trip with one sample
+//      in flight (mean, p50, p99) and the rate with 8 samples in flight.
+//   2. Dispatch capacity. cgnp::DdsDispatcher::EvaluateAll with many tasks (20,000 genomes of
+//      the Goal Defending template, 13 genes) against real worker processes (2 x
+//      `cgnp-worker serve --threads 1 --test-noop-evaluation`), at the defaults
+//      (dispatch.batch_size 16, worker capacity 2 x threads) and at one task per sample
+//      (batch_size 1), then again with workers started with --capacity N. Tasks per second,
+//      the tasks per sample actually sent, the CPU time per task in this process (dispatcher
+//      and Cyclone's threads) and in the workers, and the rate as a share of the raw
+//      pipelined rate of the same payload. Every result is checked (fitness = sum of genome).
+//   3. Efficiency. Real Goal Defending evaluations (configs/smoke.textproto's template and
+//      configs/scenarios/goal_defending.textproto at 200 shots; a few hundred distinct random
+//      genomes drawn by cgnp::GeneticAlgorithm::InitialPopulation) on 2 local workers over
+//      DDS (1 thread each) against cgnp::InProcessEvaluator on 2 threads, the same genomes,
+//      in rounds A B B A so that a drift in the machine's speed hits both alike. Evaluations
+//      per second of each, the ratio DDS / in-process, and how busy the evaluation threads
+//      were. The results must be bit-identical (fitness and every metric): otherwise the
+//      program says so and exits 1.
+//
+// Every participant uses the loopback config (--dds-config, default configs/dds/
+// loopback.xml of the source tree), passed on to every process started; the parts use DDS
+// domains D .. D+3 (--domain D, default 210; all within 200..219). Worker and echo logs go
+// to a temporary folder, kept and named when something fails. --quick makes every part tiny
+// (for ctest's smoke run). A full run takes about a minute on two cores.
+#include <fcntl.h>
+#include <sys/prctl.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <bit>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <numeric>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include "dds/dds_config.h"
+#include "dds/entity.h"
+#include "dds/messages.h"
+#include "dds/topics.h"
+#include "dds_dispatcher.h"
+#include "genetic_algorithm.h"
+#include "in_process_evaluator.h"
+#include "local_workers.h"
+#include "scenarios/scenario_config.h"
+#include "service/run_evaluator.h"
+#include "training_config.h"
+#include "util/input_error.h"
+#include "util/random.h"
+#include "util/thread_pool.h"
+
+namespace cgnp {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using namespace std::chrono_literals;
+
+double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+struct Options {
+  bool quick = false;
+  bool verbose = false;
+  bool echo = false;               // internal: be the echo process of part 1
+  std::string part = "all";        // all, raw, dispatch, efficiency
+  int domain = 210;
+  std::string dds_config;
+  std::string worker_binary;
+  std::string config;              // the training config whose template is used
+  std::string scenario;            // the Goal Defending scenario of part 3
+  int workers = 2;
+  int worker_threads = 1;
+  int tasks = 20000;
+  std::vector<int> capacities = {64};
+  int raw_round_trips = 3000;
+  int raw_window = 8;
+  int genomes = 300;
+  int shots = 200;
+  std::uint64_t seed = 1;
+};
+
+std::string Thousands(double value) {
+  const long long v = std::llround(value);
+  std::string digits = std::to_string(v < 0 ? -v : v);
+  for (int i = static_cast<int>(digits.size()) - 3; i > 0; i -= 3) digits.insert(i, ",");
+  return (v < 0 ? "-" : "") + digits;
+}
+
+std::string Fixed(double value, int decimals) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+  return buffer;
+}
+
+// Columns padded to their widest cell; the first left-aligned, the others right-aligned.
+class Table {
+ public:
+  explicit Table(std::vector<std::string> header) { rows_.push_back(std::move(header)); }
+  void Add(std::vector<std::string> row) { rows_.push_back(std::move(row)); }
+  void Print() const {
+    std::vector<size_t> width;
+    for (const auto& row : rows_)
+      for (size_t i = 0; i < row.size(); ++i) {
+        if (width.size() <= i) width.push_back(0);
+        width[i] = std::max(width[i], row[i].size());
+      }
+    for (size_t r = 0; r < rows_.size(); ++r) {
+      std::string line = "  ";
+      for (size_t i = 0; i < rows_[r].size(); ++i) {
+        const std::string& cell = rows_[r][i];
+        const std::string pad(width[i] - cell.size(), ' ');
+        line += i == 0 ? cell + pad : pad + cell;
+        if (i + 1 < rows_[r].size()) line += "  ";
+      }
+      std::printf("%s\n", line.c_str());
+      if (r == 0) {
+        size_t total = 0;
+        for (size_t w : width) total += w + 2;
+        std::printf("  %s\n", std::string(total - 2, '-').c_str());
+      }
+    }
+    std::fflush(stdout);
+  }
+
+ private:
+  std::vector<std::vector<std::string>> rows_;
+};
+
+// --- Processes ---------------------------------------------------------------------------
+
+// A child process (stdout and stderr to `log`), sent SIGTERM when the benchmark dies
+// (PR_SET_PDEATHSIG) and stopped (SIGTERM, then SIGKILL after 5 s) when the object goes.
+class Child {
+ public:
+  Child(std::vector<std::string> args, const std::string& log) : log_(log) {
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+    if (fd < 0) throw std::runtime_error(log + ": " + std::strerror(errno));
+    const pid_t parent = ::getpid();
+    pid_ = ::fork();
+    if (pid_ < 0) {
+      ::close(fd);
+      throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
+    }
+    if (pid_ == 0) {   // only async-signal-safe calls until exec
+      ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+      if (::getppid() != parent) ::_exit(127);
+      const int null = ::open("/dev/null", O_RDONLY);
+      if (null >= 0) ::dup2(null, 0);
+      ::dup2(fd, 1);
+      ::dup2(fd, 2);
+      ::execv(argv[0], argv.data());
+      ::_exit(127);
+    }
+    ::close(fd);
+  }
+  ~Child() { Stop(); }
+  Child(const Child&) = delete;
+  Child& operator=(const Child&) = delete;
+
+  pid_t pid() const { return pid_; }
+  const std::string& log() const { return log_; }
+
+  bool Running() {
+    if (reaped_) return false;
+    int status = 0;
+    if (::waitpid(pid_, &status, WNOHANG) == pid_) reaped_ = true;
+    return !reaped_;
+  }
+
+  // User + system CPU seconds of every thread so far (/proc/PID/stat).
+  double CpuSeconds() const {
+    std::ifstream in("/proc/" + std::to_string(pid_) + "/stat");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const size_t close = text.rfind(')');
+    if (close == std::string::npos) return 0;
+    std::istringstream fields(text.substr(close + 2));
+    std::string field;
+    double utime = 0, stime = 0;
+    for (int i = 3; fields >> field; ++i) {   // field 3 is the state
+      if (i == 14) utime = std::stod(field);
+      if (i == 15) {
+        stime = std::stod(field);
+        break;
+      }
+    }
+    return (utime + stime) / static_cast<double>(::sysconf(_SC_CLK_TCK));
+  }
+
+  void Stop() {
+    if (!Running()) return;
+    ::kill(pid_, SIGTERM);
+    const auto deadline = Clock::now() + 5s;
+    while (Running()) {
+      if (Clock::now() > deadline) {
+        ::kill(pid_, SIGKILL);
+        int status = 0;
+        ::waitpid(pid_, &status, 0);
+        reaped_ = true;
+        break;
+      }
+      std::this_thread::sleep_for(10ms);
+    }
+  }
+
+ private:
+  std::string log_;
+  pid_t pid_ = -1;
+  bool reaped_ = false;
+};
+
+std::string SelfBinary() {
+  return std::filesystem::read_symlink("/proc/self/exe").string();
+}
+
+double SelfCpuSeconds() {
+  rusage usage{};
+  ::getrusage(RUSAGE_SELF, &usage);
+  auto s = [](const timeval& t) { return static_cast<double>(t.tv_sec) + t.tv_usec / 1e6; };
+  return s(usage.ru_utime) + s(usage.ru_stime);
+}
+
+// The worker processes of one part.
+class Workers {
+ public:
+  Workers(const Options& o, const std::string& log_dir, int domain, bool noop, int capacity) {
+    for (int i = 0; i < o.workers; ++i) {
+      std::vector<std::string> args = {o.worker_binary, "serve", "--threads", std::to_string(o.worker_threads),
+                                       "--domain", std::to_string(domain), "--dds-config", o.dds_config};
+      if (noop) args.push_back("--test-noop-evaluation");
+      if (capacity > 0) args.insert(args.end(), {"--capacity", std::to_string(capacity)});
+      const std::string log = log_dir + "/worker-d" + std::to_string(domain) + "-c" + std::to_string(capacity) +
+                              "-" + std::to_string(i) + ".log";
+      children_.push_back(std::make_unique<Child>(args, log));
+    }
+  }
+  double CpuSeconds() const {
+    double s = 0;
+    for (const auto& c : children_) s += c->CpuSeconds();
+    return s;
+  }
+  void CheckRunning() {
+    for (const auto& c : children_)
+      if (!c->Running()) throw std::runtime_error("a worker (pid " + std::to_string(c->pid()) + ") exited; see " + c->log());
+  }
+
+ private:
+  std::vector<std::unique_ptr<Child>> children_;
+};
+
+// --- The echo process of part 1 ----------------------------------------------------------
+
+int RunEcho(const Options& o) {
+  dds::SelectDdsConfig(o.dds_config);
+  using dds::TopicKind;
+  const dds::Entity participant = dds::CreateParticipant(o.domain);
+  const dds_entity_t p = participant.get();
+  const dds::Entity task_topic = dds::CreateTopic(p, TopicKind::kTasks);
+  const dds::Entity result_topic = dds::CreateTopic(p, TopicKind::kResults);
+  const dds::Entity reader = dds::CreateReader(p, task_topic.get(), TopicKind::kTasks);
+  const dds::Entity writer = dds::CreateWriter(p, result_topic.get(), TopicKind::kResults);
+  const dds::Entity waitset(dds::Check(dds_create_waitset(p), "creating a waitset"));
+  const dds::Entity condition(dds::Check(dds_create_readcondition(reader.get(), DDS_ANY_STATE), "condition"));
+  dds::Check(dds_waitset_attach(waitset.get(), condition.get(), 0), "attaching");
+  const pid_t parent = ::getppid();
+  std::fprintf(stderr, "echo on domain %d\n", o.domain);
+  while (::getppid() == parent) {
+    dds_waitset_wait(waitset.get(), nullptr, 0, DDS_MSECS(200));
+    for (const dds::TaskBatchMsg& batch : dds::TakeTaskBatches(reader.get())) {
+      dds::ResultBatchMsg out{batch.run_id, "echo", {}};
+      out.results.reserve(batch.tasks.size());
+      for (const dds::TaskMsg& t : batch.tasks) {
+        dds::ResultMsg r;
+        r.task_id = t.task_id;
+        r.ok = true;
+        r.fitness = std::accumulate(t.genome.begin(), t.genome.end(), 0.0);
+        out.results.push_back(std::move(r));
+      }
+      dds::Write(writer.get(), out);
+    }
+  }
+  return 0;
+}
+
+// --- Part 1: raw Cyclone DDS -------------------------------------------------------------
+
+struct RawRow {
+  int batch = 0;
+  std::string mode;
+  int samples = 0;
+  double mean_us = 0, p50_us = 0, p99_us = 0;
+  double tasks_per_s = 0;
+};
+
+class RawClient {
+ public:
+  RawClient(int domain, const std::vector<Genome>& genomes) : genomes_(genomes) {
+    using dds::TopicKind;
+    participant_ = dds::CreateParticipant(domain);
+    const dds_entity_t p = participant_.get();
+    task_topic_ = dds::CreateTopic(p, TopicKind::kTasks);
+    result_topic_ = dds::CreateTopic(p, TopicKind::kResults);
+    writer_ = dds::CreateWriter(p, task_topic_.get(), TopicKind::kTasks);
+    reader_ = dds::CreateReader(p, result_topic_.get(), TopicKind::kResults);
+    waitset_ = dds::Entity(dds::Check(dds_create_waitset(p), "creating a waitset"));
+    condition_ = dds::Entity(dds::Check(dds_create_readcondition(reader_.get(), DDS_ANY_STATE), "condition"));
+    dds::Check(dds_waitset_attach(waitset_.get(), condition_.get(), 0), "attaching");
+  }
+
+  // Pings until the echo answers (both directions matched), then drains.
+  void Connect(Child& echo) {
+    const auto deadline = Clock::now() + 30s;
+    for (;;) {
+      if (!echo.Running()) throw std::runtime_error("the echo process exited; see " + echo.log());
+      if (Clock::now() > deadline) throw std::runtime_error("the echo process did not answer in 30 s; see " + echo.log());
+      Send(1);
+      const auto until = Clock::now() + 200ms;
+      bool answered = false;
+      while (!answered && Clock::now() < until) {
+        dds_waitset_wait(waitset_.get(), nullptr, 0, DDS_MSECS(20));
+        answered = !dds::TakeResultBatches(reader_.get()).empty();
+      }
+      if (answered) break;
+    }
+    std::this_thread::sleep_for(100ms);
+    dds::TakeResultBatches(reader_.get());
+  }
+
+  // One sample in flight at a time; `n` round trips of `batch` tasks.
+  RawRow RoundTrips(int batch, int n) {
+    RoundTripsOnce(batch, std::max(50, n / 10), nullptr);   // warm-up
+    std::vector<double> us;
+    RoundTripsOnce(batch, n, &us);
+    std::sort(us.begin(), us.end());
+    RawRow row;
+    row.batch = batch;
+    row.mode = "1 in flight";
+    row.samples = n;
+    row.mean_us = std::accumulate(us.begin(), us.end(), 0.0) / us.size();
+    row.p50_us = us[us.size() / 2];
+    row.p99_us = us[std::min(us.size() - 1, us.size() * 99 / 100)];
+    row.tasks_per_s = batch / (row.mean_us * 1e-6);
+    return row;
+  }
+
+  // `window` samples in flight: a new one for every answer; `n` samples in all.
+  RawRow Pipelined(int batch, int window, int n) {
+    PipelinedOnce(batch, window, std::max(50, n / 10));   // warm-up
+    const double s = PipelinedOnce(batch, window, n);
+    RawRow row;
+    row.batch = batch;
+    row.mode = std::to_string(window) + " in flight";
+    row.samples = n;
+    row.mean_us = s / n * 1e6 * window;   // time each sample spent in flight, on average
+    row.tasks_per_s = static_cast<double>(n) * batch / s;
+    return row;
+  }
+
+ private:
+  void Send(int batch) {
+    dds::TaskBatchMsg msg{"echo", "raw", 1, {}};
+    msg.tasks.reserve(batch);
+    for (int i = 0; i < batch; ++i) {
+      const std::uint64_t id = next_id_++;
+      msg.tasks.push_back(dds::TaskMsg{id, genomes_[id % genomes_.size()]});
+    }
+    dds::Write(writer_.get(), msg);
+  }
+
+  // Waits for answers; returns the number of result samples taken and checks their tasks.
+  int Receive() {
+    dds_waitset_wait(waitset_.get(), nullptr, 0, DDS_SECS(5));
+    int samples = 0;
+    for (const dds::ResultBatchMsg& b : dds::TakeResultBatches(reader_.get())) {
+      ++samples;
+      for (const dds::ResultMsg& r : b.results) {
+        const Genome& g = genomes_[r.task_id % genomes_.size()];
+        if (!r.ok || r.fitness != std::accumulate(g.begin(), g.end(), 0.0))
+          throw std::runtime_error("raw DDS: the echo's result for task " + std::to_string(r.task_id) + " is wrong");
+      }
+    }
+    return samples;
+  }
+
+  void RoundTripsOnce(int batch, int n, std::vector<double>* us) {
+    for (int i = 0; i < n; ++i) {
+      const auto start = Clock::now();
+      Send(batch);
+      int got = 0;
+      const auto deadline = start + 10s;
+      while (got == 0) {
+        got = Receive();
+        if (got == 0 && Clock::now() > deadline) throw std::runtime_error("raw DDS: no answer in 10 s");
+      }
+      if (us) us->push_back(Seconds(Clock::now() - start) * 1e6);
+    }
+  }
+
+  double PipelinedOnce(int batch, int window, int n) {
+    const auto start = Clock::now();
+    int sent = 0, received = 0;
+    while (sent < std::min(window, n)) Send(batch), ++sent;
+    auto last = Clock::now();
+    while (received < n) {
+      const int got = Receive();
+      received += got;
+      if (got > 0) last = Clock::now();
+      else if (Clock::now() - last > 10s) throw std::runtime_error("raw DDS: no answer in 10 s");
+      for (int i = 0; i < got && sent < n; ++i) Send(batch), ++sent;
+    }
+    return Seconds(Clock::now() - start);
+  }
+
+  const std::vector<Genome>& genomes_;
+  std::uint64_t next_id_ = 1;
+  dds::Entity participant_, task_topic_, result_topic_, writer_, reader_, waitset_, condition_;
+};
+
+// --- Shared set-up -----------------------------------------------------------------------
+
+struct Setup {
+  TrainingPlan plan;            // configs/smoke.textproto
+  std::vector<GeneInfo> genes;  // of its template
+};
+
+Setup LoadSetup(const Options& o) {
+  Setup s;
+  s.plan = LoadTrainingPlan(o.config, "", std::nullopt);
+  const RunEvaluator evaluator(s.plan.definition);
+  s.genes = ListGenes(evaluator.network_template());
+  return s;
+}
+
+std::vector<Genome> DrawGenomes(const std::vector<GeneInfo>& genes, int n, std::uint64_t seed, bool distinct) {
+  GaParameters parameters;
+  parameters.population = n;
+  const GeneticAlgorithm ga(genes, parameters);
+  Random random(seed);
+  std::vector<Genome> out;
+  std::set<Genome> seen;
+  while (static_cast<int>(out.size()) < n) {
+    for (Genome& g : ga.InitialPopulation(random)) {
+      if (static_cast<int>(out.size()) >= n) break;
+      if (distinct && !seen.insert(g).second) continue;
+      out.push_back(std::move(g));
+    }
+  }
+  return out;
+}
+
+std::vector<EvaluationTask> Tasks(const std::vector<Genome>& genomes, std::uint64_t& next_id, size_t n) {
+  std::vector<EvaluationTask> tasks;
+  tasks.reserve(n);
+  for (size_t i = 0; i < n; ++i) tasks.push_back(EvaluationTask{next_id++, genomes[i % genomes.size()]});
+  return tasks;
+}
+
+// Evaluates small batches until every worker has taken part and learned the run.
+void WarmUp(DdsDispatcher& dispatcher, Workers& workers, int expected, const std::vector<Genome>& genomes,
+            std::uint64_t& next_id, size_t batch) {
+  const auto deadline = Clock::now() + 60s;
+  for (;;) {
+    workers.CheckRunning();
+    dispatcher.EvaluateAll(Tasks(genomes, next_id, batch));
+    if (dispatcher.workers_seen() >= expected) break;
+    if (Clock::now() > deadline)
+      throw std::runtime_error("only " + std::to_string(dispatcher.workers_seen()) + " of " + std::to_string(expected) +
+                               " workers took part within 60 s");
+    std::this_thread::sleep_for(50ms);
+  }
+  dispatcher.EvaluateAll(Tasks(genomes, next_id, batch));   // every worker has the definition now
+}
+
+// --- Part 2: dispatch capacity -----------------------------------------------------------
+
+struct DispatchRow {
+  int capacity = 0;            // per worker
+  bool default_capacity = false;
+  int batch_size = 0;
+  double tasks_per_s = 0;
+  double tasks_per_sample = 0;
+  std::uint64_t samples = 0;
+  double coordinator_cpu_us = 0, worker_cpu_us = 0;   // per task
+  std::uint64_t reassignments = 0;
+};
+
+std::vector<DispatchRow> RunDispatchSet(const Options& o, const Setup& setup, const std::vector<Genome>& genomes,
+                                        const std::string& log_dir, int domain, int capacity) {
+  Workers workers(o, log_dir, domain, /*noop=*/true, capacity);
+  const dds::Entity participant = dds::CreateParticipant(domain);
+  std::vector<DispatchRow> rows;
+  std::uint64_t next_id = 1;
+  for (const int batch_size : {0, 1}) {   // 0: the config's (default 16)
+    pb::DispatchSettings settings = setup.plan.config.dispatch();
+    if (batch_size > 0) settings.set_batch_size(batch_size);
+    settings.set_no_worker_timeout_s(30);
+    DdsDispatcher dispatcher(participant.get(), setup.plan.definition, settings, nullptr);
+    WarmUp(dispatcher, workers, o.workers, genomes, next_id, 256);
+    const nlohmann::json before = dispatcher.Counters();
+    const std::vector<EvaluationTask> tasks = Tasks(genomes, next_id, o.tasks);
+    const double cpu0 = SelfCpuSeconds(), wcpu0 = workers.CpuSeconds();
+    const auto start = Clock::now();
+    const std::vector<TaskResult> results = dispatcher.EvaluateAll(tasks);
+    const double s = Seconds(Clock::now() - start);
+    const double cpu = SelfCpuSeconds() - cpu0, wcpu = workers.CpuSeconds() - wcpu0;
+    workers.CheckRunning();
+    for (size_t i = 0; i < tasks.size(); ++i) {
+      const double expected = std::accumulate(tasks[i].genome.begin(), tasks[i].genome.end(), 0.0);
+      if (!results[i].ok || results[i].fitness != expected)
+        throw std::runtime_error("dispatch: task " + std::to_string(tasks[i].task_id) + " came back wrong (" +
+                                 (results[i].ok ? "fitness " + std::to_string(results[i].fitness) : results[i].error) +
+                                 ")");
+    }
+    const nlohmann::json after = dispatcher.Counters();
+    DispatchRow row;
+    row.capacity = capacity > 0 ? capacity : 2 * o.worker_threads;
+    row.default_capacity = capacity == 0;
+    row.batch_size = static_cast<int>(settings.batch_size());
+    row.tasks_per_s = tasks.size() / s;
+    row.samples = after["batches_sent"].get<std::uint64_t>() - before["batches_sent"].get<std::uint64_t>();
+    const std::uint64_t sent = after["tasks_sent"].get<std::uint64_t>() - before["tasks_sent"].get<std::uint64_t>();
+    row.tasks_per_sample = row.samples ? static_cast<double>(sent) / row.samples : 0;
+    row.coordinator_cpu_us = cpu / tasks.size() * 1e6;
+    row.worker_cpu_us = wcpu / tasks.size() * 1e6;
+    row.reassignments = after["reassignments"].get<std::uint64_t>() - before["reassignments"].get<std::uint64_t>();
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// --- Part 3: efficiency ------------------------------------------------------------------
+
+struct EfficiencyRound {
+  std::string what;
+  double seconds = 0;
+  double busy_s = 0;   // sum of the evaluations' own times
+  int threads = 0;     // evaluation threads in all
+};
+
+bool SameBits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+
+// "" when identical, else what differs first.
+std::string Compare(const std::vector<TaskResult>& a, const std::vector<TaskResult>& b, size_t& values) {
+  values = 0;
+  if (a.size() != b.size()) return "different numbers of results";
+  for (size_t i = 0; i < a.size(); ++i) {
+    const std::string where = "genome " + std::to_string(i) + ": ";
+    if (!a[i].ok || !b[i].ok) return where + "an evaluation failed: " + a[i].error + b[i].error;
+    if (!SameBits(a[i].fitness, b[i].fitness))
+      return where + "fitness " + Fixed(a[i].fitness, 17) + " vs " + Fixed(b[i].fitness, 17);
+    ++values;
+    if (a[i].metrics.size() != b[i].metrics.size()) return where + "different metrics";
+    for (const auto& [name, value] : a[i].metrics) {
+      const auto it = b[i].metrics.find(name);
+      if (it == b[i].metrics.end()) return where + "metric " + name + " missing";
+      if (!SameBits(value, it->second)) return where + "metric " + name + ": " + Fixed(value, 17) + " vs " + Fixed(it->second, 17);
+      ++values;
+    }
+  }
+  return "";
+}
+
+}  // namespace
+
+int RunBenchmark(Options o) {
+  if (o.quick) {
+    o.tasks = 2000;
+    o.raw_round_trips = 200;
+    o.genomes = 8;
+    o.shots = 20;
+  }
+  if (o.domain < 200 || o.domain + 3 > 219) throw InputError("--domain: D .. D+3 must lie within 200..219");
+  if (!std::filesystem::exists(o.dds_config)) throw InputError(o.dds_config + ": --dds-config: no such file");
+  if (!std::filesystem::exists(o.worker_binary)) throw InputError(o.worker_binary + ": --worker-binary: no such file");
+  spdlog::set_level(o.verbose ? spdlog::level::info : spdlog::level::warn);
+  const std::string config_line = dds::SelectDdsConfig(o.dds_config);
+  char dir_template[] = "/tmp/cgnp-dispatch-bench.XXXXXX";
+  if (!::mkdtemp(dir_template)) throw std::runtime_error("mkdtemp failed");
+  const std::string log_dir = dir_template;
+  bool keep_logs = false;
+  struct LogDir {
+    const std::string& dir;
+    bool& keep;
+    ~LogDir() {
+      if (keep) std::fprintf(stderr, "logs kept in %s\n", dir.c_str());
+      else std::filesystem::remove_all(dir);
+    }
+  } log_dir_guard{log_dir, keep_logs};
+
+  try {
+    const bool all = o.part == "all";
+    const Setup setup = LoadSetup(o);
+    std::printf("cgnp-dispatch-bench%s: %d usable cores; %s; DDS domains %d..%d\n", o.quick ? " --quick" : "",
+                UsableCores(), config_line.c_str(), o.domain, o.domain + 3);
+    std::printf("template %s: %zu genes\n\n", setup.plan.definition.network().name().c_str(), setup.genes.size());
+    const std::vector<Genome> task_genomes = DrawGenomes(setup.genes, std::min(o.tasks, 20000), o.seed, false);
+
+    // Part 1.
+    std::vector<RawRow> raw;
+    if (all || o.part == "raw" || o.part == "dispatch") {
+      std::printf("1. Raw Cyclone DDS: TaskBatch -> echo process (own participant) -> ResultBatch, %zu genes a task\n",
+                  setup.genes.size());
+      Child echo({SelfBinary(), "--echo", "--domain", std::to_string(o.domain), "--dds-config", o.dds_config},
+                 log_dir + "/echo.log");
+      RawClient client(o.domain, task_genomes);
+      client.Connect(echo);
+      for (const int batch : {16, 1}) {
+        raw.push_back(client.RoundTrips(batch, o.raw_round_trips));
+        raw.push_back(client.Pipelined(batch, o.raw_window, o.raw_round_trips * 2));
+      }
+      Table t({"payload", "samples in flight", "samples", "round trip us: mean", "p50", "p99", "tasks/s"});
+      for (const RawRow& r : raw)
+        t.Add({std::to_string(r.batch) + (r.batch == 1 ? " task/sample" : " tasks/sample"), r.mode,
+               Thousands(r.samples), Fixed(r.mean_us, 1), r.p50_us > 0 ? Fixed(r.p50_us, 1) : "-",
+               r.p99_us > 0 ? Fixed(r.p99_us, 1) : "-", Thousands(r.tasks_per_s)});
+      t.Print();
+      std::printf("  (with %d in flight, the round trip is the mean time a sample spends in flight)\n\n", o.raw_window);
+    }
+    auto raw_rate = [&](int batch) {
+      double best = 0;
+      for (const RawRow& r : raw)
+        if (r.batch == batch) best = std::max(best, r.tasks_per_s);
+      return best;
+    };
+
+    // Part 2.
+    bool target_missed = false;
+    if (all || o.part == "dispatch") {
+      std::printf("2. Dispatch capacity: DdsDispatcher::EvaluateAll(%s tasks) on %d workers "
+                  "(cgnp-worker serve --threads %d --test-noop-evaluation)\n",
+                  Thousands(o.tasks).c_str(), o.workers, o.worker_threads);
+      std::vector<DispatchRow> rows = RunDispatchSet(o, setup, task_genomes, log_dir, o.domain + 1, 0);
+      for (int capacity : o.capacities)
+        for (const DispatchRow& r : RunDispatchSet(o, setup, task_genomes, log_dir, o.domain + 2, capacity))
+          rows.push_back(r);
+      Table t({"worker capacity", "batch_size", "tasks/s", "tasks/sample sent", "samples", "reassigned",
+               "coordinator CPU us/task", "workers CPU us/task", "of raw pipelined"});
+      for (const DispatchRow& r : rows) {
+        const int raw_batch = r.batch_size == 1 ? 1 : 16;
+        const double ref = raw_rate(raw_batch);
+        t.Add({std::to_string(r.capacity) + (r.default_capacity ? " (default, 2 x threads)" : " (--capacity)"),
+               std::to_string(r.batch_size) + (r.batch_size == static_cast<int>(setup.plan.config.dispatch().batch_size())
+                                                   ? " (default)" : ""),
+               Thousands(r.tasks_per_s), Fixed(r.tasks_per_sample, 2), Thousands(static_cast<double>(r.samples)),
+               std::to_string(r.reassignments), Fixed(r.coordinator_cpu_us, 1), Fixed(r.worker_cpu_us, 1),
+               ref > 0 ? Fixed(100 * r.tasks_per_s / ref, 1) + "% of " + std::to_string(raw_batch) : "-"});
+      }
+      t.Print();
+      const DispatchRow& defaults = rows.front();
+      const bool met = defaults.tasks_per_s >= 50000;
+      target_missed |= !met;
+      std::printf("  target >= 50,000 tasks/s at the defaults: %s (%s tasks/s)\n", met ? "met" : "MISSED",
+                  Thousands(defaults.tasks_per_s).c_str());
+      if (!met) {
+        const DispatchRow* best = nullptr;
+        for (const DispatchRow& r : rows)
+          if (!r.default_capacity && r.batch_size == defaults.batch_size && (!best || r.tasks_per_s > best->tasks_per_s))
+            best = &r;
+        std::printf("  at the default capacity of %d tasks per worker, every sample carries %.2f tasks, not %d, and a\n"
+                    "  worker idles while its results travel back;",
+                    defaults.capacity, defaults.tasks_per_sample, defaults.batch_size);
+        if (best)
+          std::printf(" with cgnp-worker serve --capacity %d: %s tasks/s (%s).\n", best->capacity,
+                      Thousands(best->tasks_per_s).c_str(), best->tasks_per_s >= 50000 ? "target met" : "still short");
+        else
+          std::printf(" try cgnp-worker serve --capacity N.\n");
+      }
+      std::printf("\n");
+    }
+
+    // Part 3.
+    bool differ = false;
+    if (all || o.part == "efficiency") {
+      TrainingPlan plan = setup.plan;
+      pb::Scenario scenario = LoadScenario(o.scenario);
+      if (!scenario.has_goal_defending()) throw InputError(o.scenario + ": not a Goal Defending scenario");
+      scenario.mutable_goal_defending()->set_shots(o.shots);
+      *plan.definition.mutable_scenario() = ResolveScenario(scenario, o.scenario);
+      const std::vector<Genome> genomes = DrawGenomes(setup.genes, o.genomes, o.seed + 1, true);
+      std::printf("3. Efficiency: %d distinct random genomes, Goal Defending at %d shots (%s, %s)\n", o.genomes,
+                  o.shots, std::filesystem::path(o.config).filename().c_str(),
+                  std::filesystem::path(o.scenario).filename().c_str());
+      const int domain = o.domain + 3;
+      Options wo = o;
+      wo.worker_threads = 1;
+      Workers workers(wo, log_dir, domain, /*noop=*/false, 0);
+      const dds::Entity participant = dds::CreateParticipant(domain);
+      pb::DispatchSettings settings = plan.config.dispatch();
+      settings.set_no_worker_timeout_s(30);
+      DdsDispatcher dispatcher(participant.get(), plan.definition, settings, nullptr);
+      InProcessEvaluator in_process(plan.definition, 2, settings.max_task_failures(), nullptr);
+      std::uint64_t next_id = 1;
+      // Warm-up: a few other genomes through both.
+      const std::vector<Genome> warm = DrawGenomes(setup.genes, 4, o.seed + 2, true);
+      WarmUp(dispatcher, workers, o.workers, warm, next_id, warm.size());
+      in_process.EvaluateAll(Tasks(warm, next_id, warm.size()));
+
+      std::vector<TaskResult> reference;   // the first round's, in-process
+      std::vector<EfficiencyRound> rounds;
+      double total[2] = {0, 0}, busy[2] = {0, 0};
+      size_t compared = 0;
+      std::string difference;
+      for (const bool dds_round : {false, true, true, false}) {   // A B B A
+        const std::vector<EvaluationTask> tasks = Tasks(genomes, next_id, genomes.size());
+        const auto start = Clock::now();
+        const std::vector<TaskResult> results =
+            dds_round ? dispatcher.EvaluateAll(tasks) : in_process.EvaluateAll(tasks);
+        const double s = Seconds(Clock::now() - start);
+        if (dds_round) workers.CheckRunning();
+        double b = 0;
+        for (const TaskResult& r : results) b += r.seconds;
+        rounds.push_back({dds_round ? "DDS, " + std::to_string(o.workers) + " workers x 1 thread" : "in-process, 2 threads",
+                          s, b, dds_round ? o.workers : 2});
+        total[dds_round] += s;
+        busy[dds_round] += b;
+        if (reference.empty()) {
+          reference = results;
+        } else if (difference.empty()) {
+          size_t values = 0;
+          difference = Compare(reference, results, values);
+          if (!difference.empty()) difference = rounds.back().what + " (round " + std::to_string(rounds.size()) + "): " + difference;
+          compared = values;
+        }
+      }
+      Table t({"round", "evaluator", "seconds", "evaluations/s", "evaluation threads busy"});
+      for (size_t i = 0; i < rounds.size(); ++i)
+        t.Add({std::to_string(i + 1), rounds[i].what, Fixed(rounds[i].seconds, 3), Fixed(genomes.size() / rounds[i].seconds, 1),
+               Fixed(100 * rounds[i].busy_s / (rounds[i].threads * rounds[i].seconds), 1) + "%"});
+      const double n = 2.0 * genomes.size();
+      t.Add({"all", "in-process, 2 threads", Fixed(total[0], 3), Fixed(n / total[0], 1),
+             Fixed(100 * busy[0] / (2 * total[0]), 1) + "%"});
+      t.Add({"all", "DDS, " + std::to_string(o.workers) + " workers x 1 thread", Fixed(total[1], 3), Fixed(n / total[1], 1),
+             Fixed(100 * busy[1] / (o.workers * total[1]), 1) + "%"});
+      t.Print();
+      const double ratio = total[0] / total[1];
+      const bool met = ratio >= 0.95;
+      target_missed |= !met;
+      std::printf("  ratio DDS / in-process (evaluations/s): %.3f; target >= 0.95: %s\n", ratio, met ? "met" : "MISSED");
+      std::printf("  mean evaluation time: in-process %.2f ms, DDS %.2f ms\n", 1e3 * busy[0] / n, 1e3 * busy[1] / n);
+      if (!difference.empty()) {
+        differ = true;
+        std::printf("  RESULTS DIFFER between in-process and DDS: %s\n", difference.c_str());
+      } else {
+        std::printf("  results bit-identical over every round: %zu genomes, %zu values (fitness and metrics) each\n",
+                    genomes.size(), compared);
+      }
+    }
+    (void)target_missed;   // targets are reported, not enforced
+    if (differ) {
+      keep_logs = true;
+      std::fflush(stdout);
+      std::fprintf(stderr, "cgnp-dispatch-bench: FAILED: results differ\n");
+      return 1;
+    }
+    return 0;
+  } catch (...) {
+    keep_logs = true;
+    throw;
+  }
+}
+
+}  // namespace cgnp
+
+int main(int argc, char** argv) {
+  cgnp::Options o;
+  o.dds_config = std::string(CGNP_SOURCE_DIR) + "/configs/dds/loopback.xml";
+  o.config = std::string(CGNP_SOURCE_DIR) + "/configs/smoke.textproto";
+  o.scenario = std::string(CGNP_SOURCE_DIR) + "/configs/scenarios/goal_defending.textproto";
+  o.worker_binary = cgnp::LocalWorkers::DefaultBinary();
+  CLI::App app{"cgnp-dispatch-bench: dispatch over DDS against raw DDS, and DDS against in-process evaluation"};
+  app.add_flag("--quick", o.quick, "Tiny sizes: only that it runs (ctest's smoke run)");
+  app.add_option("--part", o.part, "all, raw, dispatch (raw too, for its ratios) or efficiency")
+      ->check(CLI::IsMember({"all", "raw", "dispatch", "efficiency"}))
+      ->capture_default_str();
+  app.add_option("--domain", o.domain, "First of the 4 DDS domains used (D..D+3 within 200..219)")
+      ->check(CLI::Range(200, 216))
+      ->capture_default_str();
+  app.add_option("--dds-config", o.dds_config, "Cyclone DDS config of every participant")->capture_default_str();
+  app.add_option("--worker-binary", o.worker_binary, "cgnp-worker")->capture_default_str();
+  app.add_option("--config", o.config, "Training config whose network template is used")->capture_default_str();
+  app.add_option("--scenario", o.scenario, "Goal Defending scenario of part 3")->capture_default_str();
+  app.add_option("--workers", o.workers, "Worker processes")->check(CLI::Range(1, 16))->capture_default_str();
+  app.add_option("--worker-threads", o.worker_threads, "Threads per worker in part 2")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  app.add_option("--tasks", o.tasks, "Tasks per measured EvaluateAll in part 2")
+      ->check(CLI::Range(100, 1000000))
+      ->capture_default_str();
+  app.add_option("--capacity", o.capacities, "Worker --capacity values tried in part 2 after the default")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  app.add_option("--raw-round-trips", o.raw_round_trips, "Round trips per raw DDS measurement")
+      ->check(CLI::Range(10, 1000000))
+      ->capture_default_str();
+  app.add_option("--genomes", o.genomes, "Genomes per round in part 3")->check(CLI::Range(2, 100000))->capture_default_str();
+  app.add_option("--shots", o.shots, "Shots per evaluation in part 3")->check(CLI::Range(1, 100000))->capture_default_str();
+  app.add_option("--seed", o.seed, "Seed of the random genomes")->capture_default_str();
+  app.add_flag("--verbose", o.verbose, "Log the dispatcher's info lines");
+  app.add_flag("--echo", o.echo, "Internal: the echo process of the raw DDS measurement")->group("");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int status = app.exit(e);
+    return status == 0 ? 0 : 2;
+  }
+  try {
+    if (o.echo) return cgnp::RunEcho(o);
+    return cgnp::RunBenchmark(o);
+  } catch (const cgnp::InputError& e) {
+    std::cerr << "cgnp-dispatch-bench: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "cgnp-dispatch-bench: error: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,228 @@
+#include "report/pipeline_report.h"
+
+#include <cmath>
+#include <filesystem>
+#include <optional>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "report/markdown.h"
+#include "report/stage.h"
+#include "report/stage_report.h"
+#include "report/stage_run.h"
+#include "util/input_error.h"
+#include "util/text_file.h"
+
+namespace cgnp::report {
+namespace {
+
+namespace fs = std::filesystem;
+
+nlohmann::json ReadJsonFile(const std::string& path) {
+  try {
+    return nlohmann::json::parse(ReadFile(path));
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path + ": not JSON: " + e.what());
+  }
+}
+
+double Value(const nlohmann::json& j, const std::string& key) {
+  const auto it = j.find(key);
+  return it != j.end() && it->is_number() ? it->get<double>() : 0.0;
+}
+
+// One stage folder of the pipeline.
+struct StageEntry {
+  Stage stage;
+  std::string dir;
+  nlohmann::json summary;                  // empty when there is none
+  std::optional<nlohmann::json> heldout;   // when the stage finished and was reported
+  std::string status;                      // summary.json's status ("" without one)
+};
+
+// Whether heldout.json stands for the trained network on `seed`.
+bool HeldoutCurrent(const std::string& dir, std::uint64_t seed) {
+  const std::string heldout = dir + "/heldout.json";
+  const std::string best = dir + "/best.textproto";
+  if (!fs::is_regular_file(heldout) || !fs::is_regular_file(dir + "/report.md")) return false;
+  if (fs::is_regular_file(best) && fs::last_write_time(heldout) < fs::last_write_time(best)) return false;
+  const nlohmann::json j = ReadJsonFile(heldout);
+  return j.is_object() && j.value("seed", std::uint64_t{0}) == seed;
+}
+
+// "yes (+0.4 points)" / "no: 0.6 points short (6 more saves)", for a save-rate target.
+std::string SaveRateVerdict(const nlohmann::json& trained, double target, bool& met) {
+  const double rate = Value(trained, "save_rate");
+  const double shots = Value(trained, "shots");
+  const double points = (rate - target) * 100;
+  met = rate + 1e-12 >= target;
+  if (met) return "yes (" + std::string(points > 0.0005 ? "+" : "") + Fixed(points, 1) + " points)";
+  const double needed = std::ceil(target * shots - 1e-9) - Value(trained, "saves");
+  return "no: " + Fixed(-points, 1) + " points short (" + Fixed(needed, 0) + " more saves of " + Fixed(shots, 0) + ")";
+}
+
+struct ResultRow {
+  std::string ours, thesis, target, met;
+};
+
+ResultRow Results(Stage stage, const nlohmann::json& h) {
+  ResultRow row;
+  const nlohmann::json& t = h.at("trained");
+  switch (stage) {
+    case Stage::kPursuit: {
+      const nlohmann::json& f = h.at("fuzzy_pursuit");
+      const double d = Value(t, "fitness") - Value(f, "fitness");
+      row.ours = "fitness " + Significant(Value(t, "fitness"), 5) + " vs " + Significant(Value(f, "fitness"), 5) +
+                 " for the fuzzy engine alone; reached " + Percent(Value(t, "reached_share")) + " vs " +
+                 Percent(Value(f, "reached_share"));
+      row.thesis = "0.7394 vs 0.6539";
+      row.target = "trained beats the fuzzy engine alone";
+      row.met = d > 0 ? "yes (+" + Significant(d, 3) + ")" : "no: " + Significant(-d, 3) + " below the fuzzy engine";
+      break;
+    }
+    case Stage::kRotation: {
+      const nlohmann::json& b = h.at("appendix_b_rotation");
+      const double d = Value(t, "fitness") - Value(b, "fitness");
+      row.ours = "fitness " + Significant(Value(t, "fitness"), 5) + " (final angle " +
+                 Fixed(Value(t, "final_abs_angle_deg_mean"), 1) + "\u00b0) vs " + Significant(Value(b, "fitness"), 5) +
+                 " (" + Fixed(Value(b, "final_abs_angle_deg_mean"), 1) + "\u00b0) for Appendix B";
+      row.thesis = "training fitness 12.3490 (GA), 13.8176 (hill climbing)";
+      row.target = "trained beats the thesis's Appendix B network";
+      row.met = d > 0 ? "yes (+" + Significant(d, 3) + ")" : "no: " + Significant(-d, 3) + " below Appendix B";
+      break;
+    }
+    case Stage::kDefending: {
+      bool met = false;
+      row.ours = Percent(Value(t, "save_rate")) + " saves of " + Fixed(Value(t, "shots"), 0) + " (Pong keeper " +
+                 Percent(Value(h.at("pong_keeper"), "save_rate")) + ", still keeper " +
+                 Percent(Value(h.at("still_keeper"), "save_rate")) + ")";
+      row.thesis = "99.1% (with a manual edit)";
+      row.target = "\u2265 99% saves";
+      row.met = SaveRateVerdict(t, 0.99, met);
+      break;
+    }
+    case Stage::kKeeper: {
+      bool met = false;
+      const double displacements = Value(t, "displacements"), recoveries = Value(t, "recoveries");
+      row.ours = Percent(Value(t, "save_rate")) + " saves of " + Fixed(Value(t, "shots"), 0) + "; recovered " +
+                 Fixed(recoveries, 0) + " of " + Fixed(displacements, 0) + " displacements";
+      row.thesis = "91% (cannot get back once displaced)";
+      row.target = "\u2265 95% saves and recoveries = displacements";
+      const std::string saves = SaveRateVerdict(t, 0.95, met);
+      const bool recovered = recoveries >= displacements;
+      if (met && recovered) {
+        row.met = saves;
+      } else {
+        row.met = "no:";
+        if (!met) row.met += saves.substr(3);
+        if (!met && !recovered) row.met += ";";
+        if (!recovered) row.met += " " + Fixed(displacements - recoveries, 0) + " displacements not recovered";
+      }
+      break;
+    }
+    case Stage::kKeeperThesisConditions: {
+      bool met = false;
+      row.ours = Percent(Value(t, "save_rate")) + " saves of " + Fixed(Value(t, "shots"), 0) + " (Pong keeper " +
+                 Percent(Value(h.at("pong_keeper"), "save_rate")) + ")";
+      row.thesis = "91%";
+      row.target = "\u2265 91% (beside the thesis)";
+      row.met = SaveRateVerdict(t, 0.91, met);
+      break;
+    }
+  }
+  return row;
+}
+
+std::string StageLink(const StageEntry& e) {
+  return "[" + ThesisOf(e.stage).title + "](" + StageName(e.stage) + "/report.md)";
+}
+
+}  // namespace
+
+void WritePipelineReport(const std::string& dir_in, std::uint64_t heldout_seed) {
+  std::string dir = dir_in;
+  while (dir.size() > 1 && dir.back() == '/') dir.pop_back();
+  if (dir.empty() || !fs::is_directory(dir))
+    throw InputError((dir.empty() ? std::string("--pipeline-dir") : dir) + ": no such pipeline folder");
+
+  std::vector<StageEntry> entries;
+  for (Stage stage : AllStages()) {
+    const std::string stage_dir = dir + "/" + StageName(stage);
+    if (!fs::is_directory(stage_dir)) continue;
+    StageEntry e{stage, stage_dir, nlohmann::json::object(), std::nullopt, ""};
+    const std::string summary_path = stage_dir + "/summary.json";
+    if (fs::is_regular_file(summary_path)) {
+      e.summary = ReadJsonFile(summary_path);
+      if (e.summary.is_object()) e.status = e.summary.value("status", "");
+    }
+    if (e.status == "done") {
+      if (!HeldoutCurrent(stage_dir, heldout_seed)) {
+        StageRunOptions options;
+        options.dir = stage_dir;
+        options.stage = StageName(stage);
+        e.heldout = WriteStageReport(options, heldout_seed);
+      } else {
+        e.heldout = ReadJsonFile(stage_dir + "/heldout.json");
+      }
+    }
+    entries.push_back(std::move(e));
+  }
+  if (entries.empty())
+    throw InputError(dir + ": no stage folders in it (" + StageNames() + ")");
+
+  double wall = 0;
+  for (const StageEntry& e : entries) wall += SummaryNumber(e.summary, "wall_seconds");
+
+  std::string md = "# CGNP goal keeper: pipeline report\n\n";
+  md += "The stages of the thesis's Chapter 7, trained in `" + dir + "`; every result below is a held-out evaluation "
+        "on seed " + std::to_string(heldout_seed) + ", which no training run used (goal stages: 1000 shots). Total "
+        "training wall time: " + Duration(wall) + " (the stages' wall_seconds summed, " + std::to_string(entries.size()) +
+        " stage" + (entries.size() == 1 ? "" : "s") + ").\n\n";
+  md += "## Results\n\n";
+  Table results({"stage", "ours (held-out)", "thesis", "target", "met?"});
+  int met = 0, judged = 0;
+  for (const StageEntry& e : entries) {
+    if (!e.heldout) {
+      results.Row({StageLink(e), e.status.empty() ? "not trained (no summary.json)" : "did not finish (status " + e.status + ")",
+                   "", "", "\u2013"});
+      continue;
+    }
+    const ResultRow row = Results(e.stage, *e.heldout);
+    results.Row({StageLink(e) + " (`" + StageName(e.stage) + "`)", row.ours, row.thesis, row.target, row.met});
+    ++judged;
+    if (row.met.rfind("yes", 0) == 0) ++met;
+  }
+  md += results.Text() + "\n";
+  md += std::to_string(met) + " of " + std::to_string(judged) + " targets met. The thesis's figures come from its own "
+        "simulator and shots (Sections 7.1.4, 7.2.4, 7.3.4, 7.4.4); its fitness values are training fitness.\n\n";
+
+  for (const StageEntry& e : entries) {
+    const ThesisStage& thesis = ThesisOf(e.stage);
+    const std::string name = StageName(e.stage);
+    md += "## " + thesis.title + " (`" + name + "`)\n\n";
+    if (!e.heldout) {
+      md += "Not reported: " + (e.status.empty() ? "no summary.json in `" + name + "/`" : "the run's status is '" + e.status + "'") +
+            ".\n\n";
+      continue;
+    }
+    md += "[Stage report](" + name + "/report.md) \u00b7 [best.textproto](" + name + "/best.textproto) \u00b7 [heldout.json](" +
+          name + "/heldout.json) \u00b7 thesis Section " + thesis.section + ".\n\n";
+    const nlohmann::json& s = e.summary;
+    Table t({"GA best", "after hill climbing", "local maximum", "evaluations", "wall time"}, {true, true, false, true, true});
+    t.Row({Significant(SummaryNumber(s, "ga_best_fitness")) + " (thesis " + thesis.ga_best + ")",
+           Significant(SummaryNumber(s, "hc_best_fitness")) + " (thesis " + thesis.hc_best + ")",
+           s.value("hc_local_max_reached", false) ? "reached" : "not reached",
+           Fixed(SummaryNumber(s, "evaluations"), 0), Duration(SummaryNumber(s, "wall_seconds", -1))});
+    md += t.Text() + "\n";
+    md += "Fitness (thesis " + thesis.fitness_figure + "):\n\n![fitness](" + name + "/fitness.png)\n\n";
+    if (fs::is_regular_file(e.dir + "/network.svg"))
+      md += "Network (thesis " + thesis.network_figure + "):\n\n![network](" + name + "/network.svg)\n\n";
+    else
+      md += "Network (thesis " + thesis.network_figure + "): [network.dot](" + name + "/network.dot).\n\n";
+    md += "Episode (thesis " + thesis.episode_figure + "):\n\n![episode](" + name + "/episode.png)\n\n";
+  }
+  WriteFileAtomically(dir + "/report.md", md);
+}
+
+}  // namespace cgnp::report

@@ -1,0 +1,334 @@
+#include "report/stage_report.h"
+
+#include <cmath>
+#include <filesystem>
+#include <future>
+#include <memory>
+
+#include "cgnp/describe.h"
+#include "cgnp/network_io.h"
+#include "render/episode_picture.h"
+#include "render/field_picture.h"
+#include "report/heldout.h"
+#include "report/markdown.h"
+#include "report/network_dot.h"
+#include "util/input_error.h"
+#include "util/json_text.h"
+#include "util/text_file.h"
+
+namespace cgnp::report {
+namespace {
+
+namespace fs = std::filesystem;
+
+pb::Scenario::KindCase ScenarioKindOf(Stage stage) {
+  switch (stage) {
+    case Stage::kPursuit: return pb::Scenario::kTargetPursuit;
+    case Stage::kRotation: return pb::Scenario::kTargetRotation;
+    case Stage::kDefending: return pb::Scenario::kGoalDefending;
+    case Stage::kKeeper:
+    case Stage::kKeeperThesisConditions: return pb::Scenario::kGoalKeeper;
+  }
+  return pb::Scenario::KIND_NOT_SET;
+}
+
+std::string KindName(pb::Scenario::KindCase kind) {
+  switch (kind) {
+    case pb::Scenario::kTargetPursuit: return "target_pursuit";
+    case pb::Scenario::kTargetRotation: return "target_rotation";
+    case pb::Scenario::kGoalDefending: return "goal_defending";
+    case pb::Scenario::kGoalKeeper: return "goal_keeper";
+    case pb::Scenario::KIND_NOT_SET: break;
+  }
+  return "no";
+}
+
+std::string ShotsText(const pb::ShotDistribution& s) {
+  return "shot from " + Fixed(s.min_distance_mm(), 0) + "\u2013" + Fixed(s.max_distance_mm(), 0) +
+         " mm off the left wall at " + Fixed(s.min_speed_mm_s(), 0) + "\u2013" + Fixed(s.max_speed_mm_s(), 0) +
+         " mm/s, " + Significant(s.time_limit_s()) + " s each";
+}
+
+std::string DescribeScenario(const pb::Scenario& s) {
+  switch (s.kind_case()) {
+    case pb::Scenario::kGoalDefending:
+      return "goal_defending: " + std::to_string(s.goal_defending().shots()) + " shots, each " +
+             ShotsText(s.goal_defending().shot()) + "; the keeper reset before every shot";
+    case pb::Scenario::kGoalKeeper: {
+      const pb::GoalKeeper& k = s.goal_keeper();
+      std::string text = "goal_keeper: " + std::to_string(k.shots()) + " shots, each " + ShotsText(k.shot()) +
+                         "; never reset; ";
+      if (k.displacement_probability() > 0)
+        text += "displaced before " + Percent(k.displacement_probability(), 0) + " of the shots (" +
+                Significant(k.displacement_grace_s()) + " s to get back)";
+      else
+        text += "no displacements";
+      text += k.goal_entry_penalty() > 0 ? ", goal-entry penalty " + Significant(k.goal_entry_penalty()) + " per second"
+                                         : ", no goal-entry penalty";
+      return text;
+    }
+    case pb::Scenario::kTargetPursuit: {
+      const pb::TargetPursuit& p = s.target_pursuit();
+      return "target_pursuit: " + std::to_string(p.columns()) + " \u00d7 " + std::to_string(p.rows()) +
+             " starts \u00d7 " + std::to_string(p.headings()) + " headings, " + std::to_string(p.ball_positions()) +
+             " ball positions (" + std::to_string(p.columns() * p.rows() * p.headings() * p.ball_positions()) +
+             " runs), " + Significant(p.time_limit_s()) + " s each; seeds other than 0 jitter starts by up to " +
+             Significant(p.jitter_mm()) + " mm and " + Significant(p.jitter_deg()) + "\u00b0";
+    }
+    case pb::Scenario::kTargetRotation:
+      return "target_rotation: " + std::to_string(s.target_rotation().robots()) + " robots, " +
+             Significant(s.target_rotation().time_limit_s()) + " s";
+    case pb::Scenario::KIND_NOT_SET: break;
+  }
+  return "?";
+}
+
+std::string ControllerName(const std::string& key) {
+  if (key == "trained") return "trained (best.textproto)";
+  if (key == "pong_keeper") return "hand-written Pong keeper (pong_keeper.textproto)";
+  if (key == "still_keeper") return "keeper that never moves (still_keeper.textproto)";
+  if (key == "fuzzy_pursuit") return "genetic-fuzzy engine alone (fuzzy_pursuit.textproto)";
+  if (key == "appendix_b_rotation") return "the thesis's network, Appendix B (appendix_b_rotation.textproto)";
+  return key;
+}
+
+double Value(const nlohmann::json& j, const std::string& key) {
+  const auto it = j.find(key);
+  return it != j.end() && it->is_number() ? it->get<double>() : 0.0;
+}
+
+std::string Count(const nlohmann::json& j, const std::string& key) { return Fixed(Value(j, key), 0); }
+
+// The held-out table: every controller of heldout.json, then the thesis's figures.
+std::string HeldoutTable(Stage stage, const nlohmann::json& heldout,
+                         const std::vector<HeldoutController>& controllers) {
+  const ThesisStage& thesis = ThesisOf(stage);
+  const std::string kind = heldout.value("scenario", "");
+  if (kind == "goal_defending" || kind == "goal_keeper") {
+    const bool keeper = kind == "goal_keeper";
+    std::vector<std::string> header = {"controller", "save rate", "saves", "goals", "time-outs"};
+    if (keeper) header.insert(header.end(), {"time in front (s)", "displacements", "recoveries"});
+    header.push_back("fitness");
+    Table table(header, {false, true, true, true, true, true, true, true, true});
+    for (const HeldoutController& c : controllers) {
+      const nlohmann::json& r = heldout.at(c.key);
+      std::vector<std::string> row = {ControllerName(c.key), Percent(Value(r, "save_rate")), Count(r, "saves"),
+                                      Count(r, "goals"), Count(r, "timeouts")};
+      if (keeper)
+        row.insert(row.end(), {Fixed(Value(r, "time_in_front_s"), 1), Count(r, "displacements"), Count(r, "recoveries")});
+      row.push_back(Significant(Value(r, "fitness")));
+      table.Row(row);
+    }
+    std::vector<std::string> row = {"**thesis** (Section " + thesis.section + ")",
+                                    stage == Stage::kDefending ? "99.1%" : "91%", "\u2013", "\u2013", "\u2013"};
+    if (keeper) row.insert(row.end(), {"\u2013", "\u2013", "\u2013"});
+    row.push_back(thesis.hc_best + " (training)");
+    table.Row(row);
+    return table.Text();
+  }
+  if (kind == "target_pursuit") {
+    Table table({"controller", "fitness", "reached", "mean time to reach (s)"}, {false, true, true, true});
+    for (const HeldoutController& c : controllers) {
+      const nlohmann::json& r = heldout.at(c.key);
+      table.Row({ControllerName(c.key), Significant(Value(r, "fitness")),
+                 Percent(Value(r, "reached_share")) + " of " + Count(r, "runs"),
+                 Fixed(Value(r, "mean_time_to_reach_s"), 2)});
+    }
+    table.Row({"**thesis**: CGNP network (Section 7.1.4)", "0.7394", "\u2013", "\u2013"});
+    table.Row({"**thesis**: genetic-fuzzy engine alone", "0.6539", "\u2013", "\u2013"});
+    return table.Text();
+  }
+  Table table({"controller", "fitness", "final mean |angle to ball| (\u00b0)"}, {false, true, true});
+  for (const HeldoutController& c : controllers) {
+    const nlohmann::json& r = heldout.at(c.key);
+    table.Row({ControllerName(c.key), Significant(Value(r, "fitness")), Fixed(Value(r, "final_abs_angle_deg_mean"), 2)});
+  }
+  table.Row({"**thesis** (Section 7.2.4, training)", "GA " + thesis.ga_best + ", hill climbing " + thesis.hc_best,
+             "\u2013"});
+  return table.Text();
+}
+
+// What the held-out table says, in a sentence.
+std::string HeldoutVerdict(Stage stage, const nlohmann::json& heldout) {
+  const nlohmann::json& t = heldout.at("trained");
+  if (IsGoalStage(stage)) {
+    const nlohmann::json& pong = heldout.at("pong_keeper");
+    const nlohmann::json& still = heldout.at("still_keeper");
+    std::string text = "The trained keeper saves " + Percent(Value(t, "save_rate")) + " of the held-out shots, the Pong keeper " +
+                       Percent(Value(pong, "save_rate")) + " and a keeper that never moves " +
+                       Percent(Value(still, "save_rate")) + " (the thesis: " +
+                       (stage == Stage::kDefending ? "99.1%" : "91%") + ").";
+    if (Value(t, "displacements") > 0)
+      text += " It got back into position after " + Count(t, "recoveries") + " of " + Count(t, "displacements") +
+              " displacements.";
+    return text;
+  }
+  if (stage == Stage::kPursuit) {
+    const nlohmann::json& f = heldout.at("fuzzy_pursuit");
+    const double d = Value(t, "fitness") - Value(f, "fitness");
+    return "On held-out (jittered) starts the trained network scores " + Significant(Value(t, "fitness"), 5) +
+           " against " + Significant(Value(f, "fitness"), 5) + " for the fuzzy engine alone (" +
+           (d >= 0 ? "+" : "") + Significant(d, 3) + "; the thesis: 0.7394 against 0.6539).";
+  }
+  const nlohmann::json& b = heldout.at("appendix_b_rotation");
+  return "On held-out robots the trained network scores " + Significant(Value(t, "fitness"), 5) + " (final mean angle " +
+         Fixed(Value(t, "final_abs_angle_deg_mean"), 2) + "\u00b0) against " + Significant(Value(b, "fitness"), 5) +
+         " (" + Fixed(Value(b, "final_abs_angle_deg_mean"), 2) + "\u00b0) for the thesis's Appendix B network.";
+}
+
+std::string FileName(const std::string& path) { return fs::path(path).filename().string(); }
+
+std::string Report(const StageRun& run, const nlohmann::json& heldout, const std::vector<HeldoutController>& controllers,
+                   const Network& network, const std::string& network_note, const Evaluation& episode_eval,
+                   const std::string& episode_drawn) {
+  const ThesisStage& thesis = ThesisOf(run.stage);
+  const pb::TrainingConfig& config = run.plan.config;
+  const nlohmann::json& s = run.summary;
+  std::string md = "# " + thesis.title + " \u2014 stage `" + StageName(run.stage) + "`\n\n";
+  md += thesis.what + "\n\n";
+  md += "Thesis Section " + thesis.section + ": network " + thesis.network_figure + ", episode " + thesis.episode_figure +
+        ", fitness " + thesis.fitness_figure + "; result: " + thesis.result + ".\n\n";
+
+  md += "## Settings\n\n";
+  Table settings({"setting", "value"});
+  settings.Row({"config", "`" + run.config_path + "`, " + (run.preset.empty() ? "no preset" : "preset `" + run.preset + "`") +
+                              " (from " + run.derived_from + ")"});
+  settings.Row({"genetic algorithm", "population " + std::to_string(config.ga().population()) + " \u00d7 " +
+                                         std::to_string(config.ga().generations()) + " generations, p_crossover " +
+                                         Significant(config.ga().p_crossover()) + ", p_mutation " +
+                                         Significant(config.ga().p_mutation()) +
+                                         (config.ga().elitism() ? ", elitism" : "")});
+  settings.Row({"hill climbing", config.hill_climbing().enabled()
+                                     ? "top " + Percent(config.hill_climbing().top_fraction(), 0) +
+                                           " of the final population, at most " +
+                                           std::to_string(config.hill_climbing().max_rounds()) + " rounds; " +
+                                           std::to_string(run.hc_rounds()) + " run"
+                                     : "off"});
+  settings.Row({"genes", std::to_string(run.plan.definition.genome_length())});
+  settings.Row({"training scenario", DescribeScenario(run.plan.definition.scenario()) + "; evaluation seed " +
+                                         std::to_string(run.plan.definition.evaluation_seed())});
+  settings.Row({"evaluations", Fixed(SummaryNumber(s, "evaluations"), 0) + " (distinct genomes)"});
+  settings.Row({"wall time", Duration(SummaryNumber(s, "wall_seconds", -1)) +
+                                 (s.contains("workers_seen") ? ", " + Fixed(SummaryNumber(s, "workers_seen"), 0) + " workers seen" : "")});
+  md += settings.Text() + "\n";
+
+  md += "## Training\n\n";
+  const double ga = SummaryNumber(s, "ga_best_fitness"), hc = SummaryNumber(s, "hc_best_fitness");
+  const double best = SummaryNumber(s, "best_fitness");
+  const bool local_max = s.value("hc_local_max_reached", false);
+  Table training({"", "ours", "thesis"}, {false, true, true});
+  training.Row({"GA best", Significant(ga), thesis.ga_best});
+  training.Row({"after hill climbing", Significant(hc) + (ga != 0 ? " (" + std::string(hc >= ga ? "+" : "") +
+                                                                       Percent((hc - ga) / std::fabs(ga), 2) + ")"
+                                                                 : ""),
+                thesis.hc_best});
+  training.Row({"best", Significant(best), ""});
+  training.Row({"hill climbing reached a local maximum",
+                local_max ? "yes, after " + std::to_string(run.hc_rounds()) + " rounds"
+                          : "no: stopped after " + std::to_string(run.hc_rounds()) + " rounds (max_rounds)",
+                ""});
+  md += training.Text() + "\n";
+  if (s.contains("best_metrics") && s["best_metrics"].is_object() && !s["best_metrics"].empty()) {
+    md += "The best individual in training:";
+    bool first = true;
+    for (const std::string& key : HeldoutMetrics(run.plan.definition.scenario())) {
+      if (!s["best_metrics"].contains(key)) continue;
+      md += std::string(first ? " " : ", ") + key + " " + Significant(Value(s["best_metrics"], key), 5);
+      first = false;
+    }
+    md += ".\n\n";
+  }
+  md += "![Maximum and mean fitness per generation](fitness.png)\n\n";
+  md += "Maximum and mean fitness of each GA generation, then of each hill-climbing round after the dashed line, as "
+        "thesis " + thesis.fitness_figure + " ([SVG](fitness.svg), [data](generations.csv)).\n\n";
+
+  md += "## Network\n\n";
+  if (network_note.empty()) md += "![The trained network](network.svg)\n\n";
+  else md += "_" + network_note + "._\n\n";
+  md += "The trained network, as thesis " + thesis.network_figure +
+        " ([network.dot](network.dot)): judgements yellow (true/false edges), wheel settings blue, fuzzy engines "
+        "green, nested networks as boxes around their nodes; nodes the start node never reaches dashed and grey.";
+  const nlohmann::json described = DescribeNetwork(network);
+  std::vector<std::string> unreached;
+  for (const nlohmann::json& n : described["nodes"])
+    if (!n.value("reachable", true)) unreached.push_back(n.value("path", "?"));
+  if (unreached.empty()) {
+    md += " The start node reaches every node.\n\n";
+  } else {
+    md += " Never reached: ";
+    for (size_t i = 0; i < unreached.size(); ++i) md += (i ? ", `" : "`") + unreached[i] + "`";
+    md += ".\n\n";
+  }
+  md += "[best.textproto](best.textproto), self-contained:\n\n" + CodeBlock(ReadFile(run.best_path), "protobuf") + "\n";
+
+  md += "## Episode\n\n![An episode of the trained network](episode.png)\n\n";
+  md += "The trained network in the training scenario (evaluation seed " +
+        std::to_string(run.plan.definition.evaluation_seed()) + "; drawn: " + episode_drawn + "), as thesis " +
+        thesis.episode_figure + ": " + EpisodeResults(run.plan.definition.scenario(), episode_eval) + ".\n\n";
+
+  md += "## Held-out evaluation\n\n";
+  md += "Seed " + std::to_string(heldout.value("seed", std::uint64_t{0})) + ", never used in training (which used " +
+        std::to_string(run.plan.definition.evaluation_seed()) + "); every controller faces the same ";
+  if (heldout.contains("shots")) md += std::to_string(heldout["shots"].get<int>()) + " shots";
+  else if (heldout.contains("runs")) md += std::to_string(heldout["runs"].get<int>()) + " runs";
+  else md += std::to_string(heldout.value("robots", 0)) + " robots";
+  md += " ([heldout.json](heldout.json)). " + HeldoutVerdict(run.stage, heldout) + "\n\n";
+  md += HeldoutTable(run.stage, heldout, controllers) + "\n";
+  md += "The thesis's figures come from its own simulator and shots; ours from this platform (the fitness of the "
+        "thesis row is its training fitness).\n";
+  return md;
+}
+
+}  // namespace
+
+nlohmann::json WriteStageReport(const StageRunOptions& options, std::uint64_t heldout_seed) {
+  const StageRun run = ReadStageRun(options);
+  const pb::Scenario& scenario = run.plan.definition.scenario();
+  if (scenario.kind_case() != ScenarioKindOf(run.stage))
+    throw InputError(run.config_path + ": stage " + StageName(run.stage) + " wants a " +
+                     KindName(ScenarioKindOf(run.stage)) + " scenario, but the config's is " +
+                     KindName(scenario.kind_case()));
+  if (heldout_seed == run.plan.definition.evaluation_seed())
+    throw InputError("--heldout-seed " + std::to_string(heldout_seed) + ": " + run.config_path +
+                     " trains on that evaluation seed; choose another");
+
+  const std::unique_ptr<Network> network = LoadNetwork(run.best_path);
+  const std::vector<HeldoutController> controllers = HeldoutControllers(run.stage, run.best_path, run.networks_dir);
+  for (const HeldoutController& c : controllers)
+    if (!fs::is_regular_file(c.path)) throw InputError(c.path + ": missing (a reference network of the held-out evaluation)");
+
+  // The held-out evaluation and the episode take the time: run them side by side.
+  const pb::Scenario heldout_scenario = HeldoutScenario(run.stage, scenario);
+  auto heldout_future = std::async(std::launch::async, [&] {
+    return EvaluateHeldout(run.stage, heldout_scenario, controllers, heldout_seed);
+  });
+  const std::uint64_t episode_seed = run.plan.definition.evaluation_seed();
+  const RecordedEpisode episode = RecordEpisode(*network, scenario, episode_seed, false, run.config_path);
+  const nlohmann::json heldout = heldout_future.get();
+
+  const ThesisStage& thesis = ThesisOf(run.stage);
+  FitnessPlot plot;
+  plot.title = thesis.title + ": fitness per generation (cf. thesis " + thesis.fitness_figure + ")";
+  plot.ga_generations = run.ga_generations();
+  WriteFitnessPlots(run.dir + "/fitness.png", run.dir + "/fitness.svg", run.rows, plot);
+
+  WriteFileAtomically(run.dir + "/network.dot",
+                      NetworkToDot(*network, thesis.title + ": the trained network (" + StageName(run.stage) +
+                                                 "/best.textproto)"));
+  const std::string network_svg = run.dir + "/network.svg";
+  const std::string network_note = RenderDotSvg(run.dir + "/network.dot", network_svg);
+  if (!network_note.empty()) {
+    std::error_code ignored;
+    fs::remove(network_svg, ignored);   // no stale picture of an earlier network
+  }
+
+  PictureCaption caption = EpisodeCaption(scenario, episode, StageName(run.stage) + "/best.textproto", episode_seed);
+  WriteFieldPicture(run.dir + "/episode.png", episode.trails, caption);
+
+  WriteFileAtomically(run.dir + "/heldout.json", JsonText(heldout));
+  WriteFileAtomically(run.dir + "/report.md",
+                      Report(run, heldout, controllers, *network, network_note, episode.evaluation, episode.drawn));
+  return heldout;
+}
+
+}  // namespace cgnp::report
