@@ -6,16 +6,18 @@
 //      with its own participant (this binary with --echo: it answers every TaskBatch with
 //      one ResultBatch, fitness = sum of the genome), on the project's topics and QoS
 //      (common/dds/topics.cc) through the project's sample conversions (common/dds/
-//      messages.cc). Per payload (16 and 1 tasks per sample): the round trip with one sample
-//      in flight (mean, p50, p99) and the rate with 8 samples in flight.
+//      messages.cc). The round trip with one sample in flight (mean, p50, p99) of 16 tasks
+//      and of 1 task, and the rate with as many samples of as many tasks in flight as each
+//      measurement of part 2 has (capacity c per worker and batch_size b: samples of
+//      min(c, b) tasks, workers x c / min(c, b) of them), its reference.
 //   2. Dispatch capacity. cgnp::DdsDispatcher::EvaluateAll with many tasks (20,000 genomes of
 //      the Goal Defending template, 13 genes) against real worker processes (2 x
 //      `cgnp-worker serve --threads 1 --test-noop-evaluation`), at the defaults
 //      (dispatch.batch_size 16, worker capacity 2 x threads) and at one task per sample
 //      (batch_size 1), then again with workers started with --capacity N. Tasks per second,
 //      the tasks per sample actually sent, the CPU time per task in this process (dispatcher
-//      and Cyclone's threads) and in the workers, and the rate as a share of the raw
-//      pipelined rate of the same payload. Every result is checked (fitness = sum of genome).
+//      and Cyclone's threads) and in the workers, and the rate as a share of the raw rate
+//      with the same samples in flight. Every result is checked (fitness = sum of genome).
 //   3. Efficiency. Real Goal Defending evaluations (configs/smoke.textproto's template and
 //      configs/scenarios/goal_defending.textproto at 200 shots; a few hundred distinct random
 //      genomes drawn by cgnp::GeneticAlgorithm::InitialPopulation) on 2 local workers over
@@ -98,8 +100,7 @@ struct Options {
   int tasks = 20000;
   std::vector<int> capacities = {64};
   int raw_round_trips = 3000;
-  int raw_window = 8;
-  int genomes = 300;
+  int genomes = 200;
   int shots = 200;
   std::uint64_t seed = 1;
 };
@@ -312,8 +313,8 @@ int RunEcho(const Options& o) {
 // --- Part 1: raw Cyclone DDS -------------------------------------------------------------
 
 struct RawRow {
-  int batch = 0;
-  std::string mode;
+  int batch = 0;    // tasks per sample
+  int window = 1;   // samples in flight
   int samples = 0;
   double mean_us = 0, p50_us = 0, p99_us = 0;
   double tasks_per_s = 0;
@@ -361,7 +362,6 @@ class RawClient {
     std::sort(us.begin(), us.end());
     RawRow row;
     row.batch = batch;
-    row.mode = "1 in flight";
     row.samples = n;
     row.mean_us = std::accumulate(us.begin(), us.end(), 0.0) / us.size();
     row.p50_us = us[us.size() / 2];
@@ -376,7 +376,7 @@ class RawClient {
     const double s = PipelinedOnce(batch, window, n);
     RawRow row;
     row.batch = batch;
-    row.mode = std::to_string(window) + " in flight";
+    row.window = window;
     row.samples = n;
     row.mean_us = s / n * 1e6 * window;   // time each sample spent in flight, on average
     row.tasks_per_s = static_cast<double>(n) * batch / s;
@@ -622,8 +622,18 @@ int RunBenchmark(Options o) {
     std::printf("template %s: %zu genes\n\n", setup.plan.definition.network().name().c_str(), setup.genes.size());
     const std::vector<Genome> task_genomes = DrawGenomes(setup.genes, std::min(o.tasks, 20000), o.seed, false);
 
-    // Part 1.
+    // Part 1. Beside the round trips of single samples, the rates with as many samples of
+    // as many tasks in flight as each dispatch measurement of part 2 has: capacity c per
+    // worker and batch_size b give samples of min(c, b) tasks, workers x c / min(c, b) of
+    // them in flight.
     std::vector<RawRow> raw;
+    auto in_flight = [&](int capacity, int batch_size) {
+      const int per_sample = std::min(capacity, batch_size);
+      return std::pair<int, int>{per_sample, std::max(1, o.workers * capacity / per_sample)};
+    };
+    std::vector<int> capacities = {2 * o.worker_threads};
+    capacities.insert(capacities.end(), o.capacities.begin(), o.capacities.end());
+    const int default_batch = static_cast<int>(setup.plan.config.dispatch().batch_size());
     if (all || o.part == "raw" || o.part == "dispatch") {
       std::printf("1. Raw Cyclone DDS: TaskBatch -> echo process (own participant) -> ResultBatch, %zu genes a task\n",
                   setup.genes.size());
@@ -631,23 +641,29 @@ int RunBenchmark(Options o) {
                  log_dir + "/echo.log");
       RawClient client(o.domain, task_genomes);
       client.Connect(echo);
-      for (const int batch : {16, 1}) {
+      std::set<std::pair<int, int>, std::greater<>> pipelined;   // (tasks per sample, samples in flight)
+      for (const int c : capacities)
+        for (const int b : {default_batch, 1}) pipelined.insert(in_flight(c, b));
+      for (const int batch : {default_batch, 1}) {
         raw.push_back(client.RoundTrips(batch, o.raw_round_trips));
-        raw.push_back(client.Pipelined(batch, o.raw_window, o.raw_round_trips * 2));
+        for (const auto& [per_sample, window] : pipelined)
+          if (per_sample == batch) raw.push_back(client.Pipelined(batch, window, std::max(o.raw_round_trips * 2, window * 20)));
       }
-      Table t({"payload", "samples in flight", "samples", "round trip us: mean", "p50", "p99", "tasks/s"});
+      for (const auto& [per_sample, window] : pipelined)
+        if (per_sample != default_batch && per_sample != 1)
+          raw.push_back(client.Pipelined(per_sample, window, std::max(o.raw_round_trips * 2, window * 20)));
+      Table t({"tasks/sample", "samples in flight", "samples", "round trip us: mean", "p50", "p99", "tasks/s"});
       for (const RawRow& r : raw)
-        t.Add({std::to_string(r.batch) + (r.batch == 1 ? " task/sample" : " tasks/sample"), r.mode,
-               Thousands(r.samples), Fixed(r.mean_us, 1), r.p50_us > 0 ? Fixed(r.p50_us, 1) : "-",
-               r.p99_us > 0 ? Fixed(r.p99_us, 1) : "-", Thousands(r.tasks_per_s)});
+        t.Add({std::to_string(r.batch), std::to_string(r.window), Thousands(r.samples), Fixed(r.mean_us, 1),
+               r.window == 1 ? Fixed(r.p50_us, 1) : "-", r.window == 1 ? Fixed(r.p99_us, 1) : "-",
+               Thousands(r.tasks_per_s)});
       t.Print();
-      std::printf("  (with %d in flight, the round trip is the mean time a sample spends in flight)\n\n", o.raw_window);
+      std::printf("  (with several samples in flight, the round trip is the mean time a sample spends in flight)\n\n");
     }
-    auto raw_rate = [&](int batch) {
-      double best = 0;
+    auto raw_rate = [&](std::pair<int, int> key) {
       for (const RawRow& r : raw)
-        if (r.batch == batch) best = std::max(best, r.tasks_per_s);
-      return best;
+        if (r.batch == key.first && r.window == key.second) return r.tasks_per_s;
+      return 0.0;
     };
 
     // Part 2.
@@ -661,16 +677,18 @@ int RunBenchmark(Options o) {
         for (const DispatchRow& r : RunDispatchSet(o, setup, task_genomes, log_dir, o.domain + 2, capacity))
           rows.push_back(r);
       Table t({"worker capacity", "batch_size", "tasks/s", "tasks/sample sent", "samples", "reassigned",
-               "coordinator CPU us/task", "workers CPU us/task", "of raw pipelined"});
+               "coordinator CPU us/task", "workers CPU us/task", "of raw DDS, same samples in flight"});
       for (const DispatchRow& r : rows) {
-        const int raw_batch = r.batch_size == 1 ? 1 : 16;
-        const double ref = raw_rate(raw_batch);
+        const auto key = in_flight(r.capacity, r.batch_size);
+        const double ref = raw_rate(key);
         t.Add({std::to_string(r.capacity) + (r.default_capacity ? " (default, 2 x threads)" : " (--capacity)"),
                std::to_string(r.batch_size) + (r.batch_size == static_cast<int>(setup.plan.config.dispatch().batch_size())
                                                    ? " (default)" : ""),
                Thousands(r.tasks_per_s), Fixed(r.tasks_per_sample, 2), Thousands(static_cast<double>(r.samples)),
                std::to_string(r.reassignments), Fixed(r.coordinator_cpu_us, 1), Fixed(r.worker_cpu_us, 1),
-               ref > 0 ? Fixed(100 * r.tasks_per_s / ref, 1) + "% of " + std::to_string(raw_batch) : "-"});
+               ref > 0 ? Fixed(100 * r.tasks_per_s / ref, 1) + "% (" + std::to_string(key.second) + " x " +
+                             std::to_string(key.first) + ")"
+                       : "-"});
       }
       t.Print();
       const DispatchRow& defaults = rows.front();

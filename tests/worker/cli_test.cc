@@ -458,3 +458,67 @@ TEST_F(CliTest, UnknownOptionIsAUsageErrorWithStatus2) {
 }
 
 }  // namespace
+
+// --- eval --------------------------------------------------------------------------------
+
+namespace cgnp {
+namespace {
+
+class EvalCliTest : public CliTest {
+ protected:
+  Result Eval(const std::string& network, const std::string& scenario, std::vector<std::string> extra = {}) {
+    std::vector<std::string> args = {"eval", "--network", Source(network), "--scenario", Source(scenario)};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return Worker(args);
+  }
+};
+
+TEST_F(EvalCliTest, EachScenarioPrintsFitnessAndItsMetrics) {
+  struct Case { const char* network; const char* scenario; std::vector<const char*> metrics; };
+  for (const Case& c : {Case{"configs/networks/pong_keeper.textproto", "configs/scenarios/goal_defending.textproto",
+                             {"shots", "saves", "goals", "save_rate"}},
+                        Case{"configs/networks/pong_keeper.textproto", "configs/scenarios/goal_keeper.textproto",
+                             {"shots", "saves", "goals", "save_rate", "timeouts", "displacements", "recoveries",
+                              "time_in_front_s"}},
+                        Case{"configs/thesis/appendix_a_target_pursuit.xml", "configs/scenarios/target_pursuit.textproto",
+                             {"runs", "reached"}},
+                        Case{"configs/thesis/appendix_b_target_rotation.xml",
+                             "configs/scenarios/target_rotation.textproto", {"final_abs_angle_deg_mean"}}}) {
+    const bool shots = std::string(c.scenario).find("goal") != std::string::npos;
+    const Result run = Eval(c.network, c.scenario, shots ? std::vector<std::string>{"--shots", "50"}
+                                                         : std::vector<std::string>{});
+    ASSERT_TRUE(Succeeded(run)) << c.scenario;
+    const nlohmann::json j = nlohmann::json::parse(run.out);
+    EXPECT_TRUE(j["fitness"].is_number()) << c.scenario;
+    for (const char* m : c.metrics) EXPECT_TRUE(j["metrics"].contains(m)) << c.scenario << " " << m;
+  }
+}
+
+TEST_F(EvalCliTest, TheSameCommandPrintsTheSameBytesAndAnotherSeedOtherShots) {
+  const char* network = "configs/networks/still_keeper.textproto";
+  const char* scenario = "configs/scenarios/goal_defending.textproto";
+  const Result a = Eval(network, scenario, {"--shots", "100", "--seed", "3"});
+  const Result b = Eval(network, scenario, {"--shots", "100", "--seed", "3"});
+  const Result c = Eval(network, scenario, {"--shots", "100", "--seed", "4"});
+  ASSERT_TRUE(Succeeded(a));
+  EXPECT_EQ(a.out, b.out);
+  EXPECT_NE(a.out, c.out);
+}
+
+TEST_F(EvalCliTest, ShotsOnAScenarioWithoutShotsIsAnError) {
+  const Result run = Eval("configs/thesis/appendix_a_target_pursuit.xml", "configs/scenarios/target_pursuit.textproto",
+                          {"--shots", "10"});
+  EXPECT_EQ(run.status, 2);
+  EXPECT_EQ(run.out, "");
+  EXPECT_TRUE(Mentions(run, "target_pursuit.textproto"));
+}
+
+TEST_F(EvalCliTest, AnOutOfRangeScenarioSettingIsAnErrorNamingTheField) {
+  const std::string bad = Write("bad.textproto", "goal_defending { shots: -3 }\n");
+  const Result run = Worker({"eval", "--network", Source("configs/networks/still_keeper.textproto"), "--scenario", bad});
+  EXPECT_EQ(run.status, 2);
+  EXPECT_TRUE(Mentions(run, "bad.textproto: goal_defending.shots"));
+}
+
+}  // namespace
+}  // namespace cgnp
