@@ -15,9 +15,15 @@ target_link_libraries(cgnp_common_tests PRIVATE cgnp PkgConfig::FUZZYLITE GTest:
 target_compile_definitions(cgnp_common_tests PRIVATE CGNP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(cgnp_common_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
+# Running the project's binaries from tests.
+add_library(cgnp_test_support STATIC support/command_runner.cc)
+target_include_directories(cgnp_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(cgnp_test_support PUBLIC GTest::gtest)
+target_compile_definitions(cgnp_test_support PRIVATE CGNP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # Tests of the cgnp-worker command line, run as a real process.
 add_executable(cgnp_worker_cli_tests worker/cli_test.cc)
-target_link_libraries(cgnp_worker_cli_tests PRIVATE cgnp GTest::gtest_main)
+target_link_libraries(cgnp_worker_cli_tests PRIVATE cgnp cgnp_test_support GTest::gtest_main)
 target_compile_definitions(cgnp_worker_cli_tests PRIVATE
   CGNP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CGNP_WORKER_BIN="$<TARGET_FILE:cgnp-worker>")
@@ -26,7 +32,7 @@ gtest_discover_tests(cgnp_worker_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEO
 
 # Tests of `cgnp-worker render`: the pictures it writes, read back (SVG as XML, PNG header).
 add_executable(cgnp_worker_render_tests worker/render_test.cc)
-target_link_libraries(cgnp_worker_render_tests PRIVATE GTest::gtest_main pugixml::pugixml)
+target_link_libraries(cgnp_worker_render_tests PRIVATE cgnp_test_support GTest::gtest_main pugixml::pugixml)
 target_compile_definitions(cgnp_worker_render_tests PRIVATE
   CGNP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CGNP_WORKER_BIN="$<TARGET_FILE:cgnp-worker>")

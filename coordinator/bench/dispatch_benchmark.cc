@@ -294,18 +294,24 @@ int RunEcho(const Options& o) {
   std::fprintf(stderr, "echo on domain %d\n", o.domain);
   while (::getppid() == parent) {
     dds_waitset_wait(waitset.get(), nullptr, 0, DDS_MSECS(200));
+    // Like a worker (WorkerService::FlushResults): the answers to every task taken at once
+    // go out together, at most 256 to a sample.
+    dds::ResultBatchMsg out{"", "echo", {}};
     for (const dds::TaskBatchMsg& batch : dds::TakeTaskBatches(reader.get())) {
-      dds::ResultBatchMsg out{batch.run_id, "echo", {}};
-      out.results.reserve(batch.tasks.size());
+      out.run_id = batch.run_id;
       for (const dds::TaskMsg& t : batch.tasks) {
         dds::ResultMsg r;
         r.task_id = t.task_id;
         r.ok = true;
         r.fitness = std::accumulate(t.genome.begin(), t.genome.end(), 0.0);
         out.results.push_back(std::move(r));
+        if (out.results.size() == 256) {
+          dds::Write(writer.get(), out);
+          out.results.clear();
+        }
       }
-      dds::Write(writer.get(), out);
     }
+    if (!out.results.empty()) dds::Write(writer.get(), out);
   }
   return 0;
 }
@@ -394,19 +400,19 @@ class RawClient {
     dds::Write(writer_.get(), msg);
   }
 
-  // Waits for answers; returns the number of result samples taken and checks their tasks.
+  // Waits for answers; returns the number of results taken and checks them.
   int Receive() {
     dds_waitset_wait(waitset_.get(), nullptr, 0, DDS_SECS(5));
-    int samples = 0;
+    int results = 0;
     for (const dds::ResultBatchMsg& b : dds::TakeResultBatches(reader_.get())) {
-      ++samples;
+      results += static_cast<int>(b.results.size());
       for (const dds::ResultMsg& r : b.results) {
         const Genome& g = genomes_[r.task_id % genomes_.size()];
         if (!r.ok || r.fitness != std::accumulate(g.begin(), g.end(), 0.0))
           throw std::runtime_error("raw DDS: the echo's result for task " + std::to_string(r.task_id) + " is wrong");
       }
     }
-    return samples;
+    return results;
   }
 
   void RoundTripsOnce(int batch, int n, std::vector<double>* us) {
@@ -415,25 +421,27 @@ class RawClient {
       Send(batch);
       int got = 0;
       const auto deadline = start + 10s;
-      while (got == 0) {
-        got = Receive();
-        if (got == 0 && Clock::now() > deadline) throw std::runtime_error("raw DDS: no answer in 10 s");
+      while (got < batch) {
+        got += Receive();
+        if (got < batch && Clock::now() > deadline) throw std::runtime_error("raw DDS: no answer in 10 s");
       }
       if (us) us->push_back(Seconds(Clock::now() - start) * 1e6);
     }
   }
 
+  // `n` samples of `batch` tasks, a new one whenever at most window - 1 samples' worth of
+  // tasks are unanswered (the dispatcher's flow control: capacity counts tasks).
   double PipelinedOnce(int batch, int window, int n) {
     const auto start = Clock::now();
-    int sent = 0, received = 0;
-    while (sent < std::min(window, n)) Send(batch), ++sent;
+    long sent = 0, answered = 0;   // tasks
+    const long total = static_cast<long>(n) * batch;
     auto last = Clock::now();
-    while (received < n) {
+    while (answered < total) {
+      while (sent < total && sent - answered <= static_cast<long>(window - 1) * batch) Send(batch), sent += batch;
       const int got = Receive();
-      received += got;
+      answered += got;
       if (got > 0) last = Clock::now();
       else if (Clock::now() - last > 10s) throw std::runtime_error("raw DDS: no answer in 10 s");
-      for (int i = 0; i < got && sent < n; ++i) Send(batch), ++sent;
     }
     return Seconds(Clock::now() - start);
   }

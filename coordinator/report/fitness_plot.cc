@@ -248,7 +248,7 @@ std::string TickLabel(double v, int decimals) {
   return text;
 }
 
-constexpr double kLeft = 92, kRight = 28, kTop = 74, kBottom = 66;
+constexpr double kLeft = 92, kRight = 28, kTop = 92, kBottom = 66;
 
 void DrawPlot(Painter& p, const std::vector<GenerationRow>& rows, const FitnessPlot& plot) {
   const double W = kFitnessPlotWidth, H = kFitnessPlotHeight;
@@ -302,8 +302,8 @@ void DrawPlot(Painter& p, const std::vector<GenerationRow>& rows, const FitnessP
   if (has_hc) {
     const double bx = X(boundary);
     p.Line({bx, y0}, {bx, y1}, kBoundary, 1.5, true);
-    p.Text(bx - 6, y0 + 16, "genetic algorithm", 12, Anchor::kEnd, false, kBoundary);
-    p.Text(bx + 6, y0 + 16, "hill climbing", 12, Anchor::kStart, false, kBoundary);
+    p.Text(bx - 6, y0 - 7, "genetic algorithm", 12, Anchor::kEnd, false, kBoundary);
+    p.Text(bx + 6, y0 - 7, "hill climbing", 12, Anchor::kStart, false, kBoundary);
   }
   // Axes.
   p.Line({x0, y1}, {x1, y1}, kAxis, 1.2, false);

@@ -144,7 +144,7 @@ class DotWriter {
       const bool on = reached && reachable[i];
       pb::Node type;
       node.WriteType(type, /*inline_files=*/false);
-      std::string label = std::to_string(i) + (node.common.name.empty() ? "" : ": " + node.common.name) + "\n" +
+      std::string label = (node.common.name.empty() ? "node " + std::to_string(i) : std::to_string(i) + ": " + node.common.name) + "\n" +
                           Contents(node, type);
       if (node.common.repeats > 1) label += "\nR = " + std::to_string(node.common.repeats);
       if (node.common.cost_given) label += "\ncost " + Number(node.common.cost / double(kTicksPerAllowance));

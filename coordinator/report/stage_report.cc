@@ -32,6 +32,11 @@ pb::Scenario::KindCase ScenarioKindOf(Stage stage) {
   return pb::Scenario::KIND_NOT_SET;
 }
 
+// "1 round", "3 rounds".
+std::string Counted(double n, const std::string& singular) {
+  return Fixed(n, 0) + " " + singular + (std::lround(n) == 1 ? "" : "s");
+}
+
 std::string KindName(pb::Scenario::KindCase kind) {
   switch (kind) {
     case pb::Scenario::kTargetPursuit: return "target_pursuit";
@@ -176,8 +181,6 @@ std::string HeldoutVerdict(Stage stage, const nlohmann::json& heldout) {
          " (" + Fixed(Value(b, "final_abs_angle_deg_mean"), 2) + "\u00b0) for the thesis's Appendix B network.";
 }
 
-std::string FileName(const std::string& path) { return fs::path(path).filename().string(); }
-
 std::string Report(const StageRun& run, const nlohmann::json& heldout, const std::vector<HeldoutController>& controllers,
                    const Network& network, const std::string& network_note, const Evaluation& episode_eval,
                    const std::string& episode_drawn) {
@@ -201,7 +204,7 @@ std::string Report(const StageRun& run, const nlohmann::json& heldout, const std
   settings.Row({"hill climbing", config.hill_climbing().enabled()
                                      ? "top " + Percent(config.hill_climbing().top_fraction(), 0) +
                                            " of the final population, at most " +
-                                           std::to_string(config.hill_climbing().max_rounds()) + " rounds; " +
+                                           Counted(config.hill_climbing().max_rounds(), "round") + "; " +
                                            std::to_string(run.hc_rounds()) + " run"
                                      : "off"});
   settings.Row({"genes", std::to_string(run.plan.definition.genome_length())});
@@ -209,7 +212,7 @@ std::string Report(const StageRun& run, const nlohmann::json& heldout, const std
                                          std::to_string(run.plan.definition.evaluation_seed())});
   settings.Row({"evaluations", Fixed(SummaryNumber(s, "evaluations"), 0) + " (distinct genomes)"});
   settings.Row({"wall time", Duration(SummaryNumber(s, "wall_seconds", -1)) +
-                                 (s.contains("workers_seen") ? ", " + Fixed(SummaryNumber(s, "workers_seen"), 0) + " workers seen" : "")});
+                                 (s.contains("workers_seen") ? ", " + Counted(SummaryNumber(s, "workers_seen"), "worker") + " seen" : "")});
   md += settings.Text() + "\n";
 
   md += "## Training\n\n";
@@ -224,8 +227,8 @@ std::string Report(const StageRun& run, const nlohmann::json& heldout, const std
                 thesis.hc_best});
   training.Row({"best", Significant(best), ""});
   training.Row({"hill climbing reached a local maximum",
-                local_max ? "yes, after " + std::to_string(run.hc_rounds()) + " rounds"
-                          : "no: stopped after " + std::to_string(run.hc_rounds()) + " rounds (max_rounds)",
+                local_max ? "yes, after " + Counted(run.hc_rounds(), "round")
+                          : "no: stopped after " + Counted(run.hc_rounds(), "round") + " (max_rounds)",
                 ""});
   md += training.Text() + "\n";
   if (s.contains("best_metrics") && s["best_metrics"].is_object() && !s["best_metrics"].empty()) {

@@ -26,23 +26,14 @@
 #include <gtest/gtest.h>
 #include <pugixml.hpp>
 
-extern char** environ;
+#include "command_runner.h"
 
 namespace {
 
 namespace fs = std::filesystem;
+using namespace cgnp::testing;
 
 // --- Files and processes -----------------------------------------------------------------
-
-std::string ReadAll(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path.string() + ": cannot open");
-  std::ostringstream content;
-  content << in.rdbuf();
-  return content.str();
-}
-
-std::string Source(const std::string& relative) { return std::string(CGNP_SOURCE_DIR) + "/" + relative; }
 
 const std::string kPongKeeper = Source("configs/networks/pong_keeper.textproto");
 const std::string kPursuitNetwork = Source("configs/thesis/appendix_a_target_pursuit.xml");
@@ -52,84 +43,6 @@ const std::string kTargetPursuit = Source("configs/scenarios/target_pursuit.text
 // The picture's size (kPictureWidth, kPictureHeight in worker/render/field_picture.h).
 constexpr int kWidth = 1100;
 constexpr int kHeight = 880;
-
-class TempDir {
- public:
-  TempDir() {
-    std::string pattern = (fs::temp_directory_path() / "cgnp_render_test.XXXXXX").string();
-    if (!::mkdtemp(pattern.data())) throw std::system_error(errno, std::generic_category(), "mkdtemp");
-    path_ = pattern;
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
-
-struct Result {
-  int status = -1;  // the exit status; 128 + the signal when a signal ended it
-  std::string out;
-  std::string err;
-};
-
-// Runs `program args...` with stdin from /dev/null and stdout and stderr captured in files
-// in `capture_dir`, and waits for it.
-Result RunCommand(const std::string& program, const std::vector<std::string>& args, const fs::path& capture_dir) {
-  const std::string out_path = (capture_dir / "stdout").string();
-  const std::string err_path = (capture_dir / "stderr").string();
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 1, out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, 2, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-
-  std::vector<std::string> words{program};
-  words.insert(words.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& word : words) argv.push_back(word.data());
-  argv.push_back(nullptr);
-
-  pid_t pid = 0;
-  const int error = posix_spawn(&pid, program.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (error != 0) throw std::system_error(error, std::generic_category(), "posix_spawn " + program);
-
-  int wait_status = 0;
-  while (waitpid(pid, &wait_status, 0) < 0)
-    if (errno != EINTR) throw std::system_error(errno, std::generic_category(), "waitpid");
-
-  Result run;
-  if (WIFEXITED(wait_status)) run.status = WEXITSTATUS(wait_status);
-  else if (WIFSIGNALED(wait_status)) run.status = 128 + WTERMSIG(wait_status);
-  run.out = ReadAll(out_path);
-  run.err = ReadAll(err_path);
-  return run;
-}
-
-::testing::AssertionResult Succeeded(const Result& run) {
-  if (run.status != 0 || !run.err.empty())
-    return ::testing::AssertionFailure() << "exit status " << run.status << ", stderr: " << run.err;
-  return ::testing::AssertionSuccess();
-}
-
-// Status 2, nothing on stdout, one line on stderr that names `file`.
-::testing::AssertionResult IsInputError(const Result& run, const std::string& file) {
-  if (run.status != 2)
-    return ::testing::AssertionFailure() << "exit status " << run.status << " (want 2), stderr: " << run.err;
-  if (!run.out.empty()) return ::testing::AssertionFailure() << "printed on stdout: " << run.out;
-  if (std::count(run.err.begin(), run.err.end(), '\n') != 1 || run.err.back() != '\n')
-    return ::testing::AssertionFailure() << "stderr is not one message line: " << run.err;
-  if (run.err.find(file) == std::string::npos)
-    return ::testing::AssertionFailure() << "stderr does not name " << file << ": " << run.err;
-  return ::testing::AssertionSuccess();
-}
 
 // --- Reading the SVG ---------------------------------------------------------------------
 
