@@ -2,15 +2,12 @@
 
 #include <cstdio>
 
-#include "report/heldout.h"
 #include "report/pipeline_report.h"
 #include "report/stage.h"
 #include "report/stage_report.h"
 #include "util/input_error.h"
 
 namespace cgnp {
-
-static_assert(ReportOptions{}.heldout_seed == report::kDefaultHeldoutSeed);
 
 CLI::App* AddReportCommand(CLI::App& app, ReportOptions& options) {
   CLI::App* cmd = app.add_subcommand("report", "Write a stage's report (pictures, held-out evaluation, report.md) "
@@ -25,7 +22,8 @@ CLI::App* AddReportCommand(CLI::App& app, ReportOptions& options) {
   cmd->add_option("--preset", options.preset, "Its preset, '' for none (default: from the folder's logs)")
       ->each([&options](const std::string&) { options.preset_given = true; });
   cmd->add_option("--heldout-seed", options.heldout_seed,
-                  "Seed of the held-out evaluation, never used in training (default 1000003)");
+                  "Seed of the held-out evaluation, never used in training (default " +
+                      std::to_string(report::kDefaultHeldoutSeed) + ")");
   return cmd;
 }
 

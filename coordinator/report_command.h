@@ -6,6 +6,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "report/heldout.h"
+
 namespace cgnp {
 
 struct ReportOptions {
@@ -16,7 +18,7 @@ struct ReportOptions {
   bool config_given = false;
   std::string preset;        // "" for none, when given
   bool preset_given = false;
-  std::uint64_t heldout_seed = 1000003;
+  std::uint64_t heldout_seed = report::kDefaultHeldoutSeed;
 };
 
 // Adds `report` to `app`, filling `options`; returns the subcommand.

@@ -75,6 +75,17 @@ add_test(NAME cgnp_dispatch_bench_smoke
                  --dds-config ${PROJECT_SOURCE_DIR}/configs/dds/loopback.xml)
 set_tests_properties(cgnp_dispatch_bench_smoke PROPERTIES TIMEOUT 120)
 
+# Tests of `cgnp-coordinator report`: a tiny stage trained by the real coordinator, then its
+# report and the pipeline's, read back (PNG headers, SVG as XML, DOT, JSON, Markdown).
+add_executable(cgnp_coordinator_report_tests coordinator/report_test.cc)
+target_link_libraries(cgnp_coordinator_report_tests PRIVATE cgnp_coordinator cgnp_test_support GTest::gtest_main
+                      pugixml::pugixml)
+target_compile_definitions(cgnp_coordinator_report_tests PRIVATE
+  CGNP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  CGNP_COORDINATOR_BIN="$<TARGET_FILE:cgnp-coordinator>")
+add_dependencies(cgnp_coordinator_report_tests cgnp-coordinator)
+gtest_discover_tests(cgnp_coordinator_report_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
 # Coordinator and workers as real processes over real DDS on loopback.
 add_executable(cgnp_integration_tests
   integration/harness.cc
