@@ -12,6 +12,9 @@
 #   ./scripts/train.sh --workers-elsewhere  start none here: use the workers on the domain
 #   ./scripts/train.sh --domain N           DDS domain (default 0)
 #
+# CGNP_BIN_DIR=DIR uses the binaries in DIR as they are (no install, no build): the tests
+# run the pipeline this way.
+#
 # Stages: pursuit, rotation, defending, keeper (trained with displacements and the
 # goal-entry penalty), keeper_thesis_conditions (as the thesis trained it). Each stage's
 # best network feeds the keeper stages. A stage already finished is not trained again; an
@@ -40,9 +43,14 @@ out=${out:-$CGNP_ROOT/runs/$preset}
 stages="pursuit rotation defending keeper keeper_thesis_conditions"
 case " $stages all " in *" ${retrain:-all} "*) ;; *) echo "train.sh: --retrain: no stage '$retrain' (stages: $stages, all)" >&2; exit 2 ;; esac
 
-cgnp_ensure_packages
-cgnp_build "$CGNP_ROOT/build" >/dev/null
-coordinator="$CGNP_ROOT/build/bin/cgnp-coordinator"
+if [ -n "${CGNP_BIN_DIR:-}" ]; then
+  bin=$CGNP_BIN_DIR
+else
+  cgnp_ensure_packages
+  cgnp_build "$CGNP_ROOT/build" >/dev/null
+  bin="$CGNP_ROOT/build/bin"
+fi
+coordinator="$bin/cgnp-coordinator"
 mkdir -p "$out"
 out=$(cd "$out" && pwd)
 export CGNP_STAGES="$out"   # the keeper templates load the trained stages from here
@@ -59,7 +67,7 @@ for stage in $stages; do
     if [ -f "$dir/checkpoint.pb" ]; then mode=(--resume); echo "== $stage: resuming from $dir/checkpoint.pb"
     else mode=(--force); echo "== $stage: training ($preset) into $dir"; fi
     "$coordinator" train --config "$config" --preset "$preset" --out "$dir" --domain "$domain" \
-      --local-workers "$local_workers" "${mode[@]}"
+      --local-workers "$local_workers" --worker-binary "$bin/cgnp-worker" "${mode[@]}"
   fi
   "$coordinator" report --stage-dir "$dir" --stage "$stage" --config "$config" --preset "$preset"
 done

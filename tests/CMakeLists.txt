@@ -99,3 +99,8 @@ target_compile_definitions(cgnp_integration_tests PRIVATE
   CGNP_COORDINATOR_BIN="$<TARGET_FILE:cgnp-coordinator>")
 add_dependencies(cgnp_integration_tests cgnp-worker cgnp-coordinator)
 gtest_discover_tests(cgnp_integration_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 240)
+
+# The whole pipeline (scripts/train.sh) with the tiny presets, over DDS on domain 232.
+add_test(NAME TinyPipeline COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/tiny_pipeline_test.sh
+         $<TARGET_FILE_DIR:cgnp-coordinator> 232)
+set_tests_properties(TinyPipeline PROPERTIES TIMEOUT 600)

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# The pipeline of scripts/train.sh end to end with the tiny presets, over DDS with local
+# workers on a domain of its own: every stage trains, feeds the keeper stages, and leaves
+# its network, CSV, summary, held-out evaluation and report; a second run trains nothing.
+#   tiny_pipeline_test.sh BIN_DIR DOMAIN
+set -euo pipefail
+bin=$1
+domain=$2
+root=$(cd "$(dirname "$0")/../.." && pwd)
+out=$(mktemp -d /tmp/cgnp_pipeline.XXXXXX)
+trap 'rm -rf "$out"' EXIT
+passed=0
+failed=0
+check() {   # check DESCRIPTION COMMAND...
+  local what=$1; shift
+  if "$@"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAILED: $what"; fi
+}
+
+CGNP_BIN_DIR=$bin "$root/scripts/train.sh" --preset tiny --out "$out" --domain "$domain" > "$out/first.log" 2>&1 ||
+  { cat "$out/first.log"; echo "0 passed, 1 failed"; exit 1; }
+for stage in pursuit rotation defending keeper keeper_thesis_conditions; do
+  for file in best.textproto generations.csv summary.json heldout.json report.md fitness.png network.dot episode.png; do
+    check "$stage/$file" test -s "$out/$stage/$file"
+  done
+  check "$stage finished" grep -q '"status": "done"' "$out/$stage/summary.json"
+done
+check "keeper nests the trained pursuit network" grep -q 'TARGET_KEEPER_LINE' "$out/keeper/best.textproto"
+check "keeper nests the trained rotation network" grep -q 'TARGET_NORTH' "$out/keeper/best.textproto"
+check "pipeline report" test -s "$out/report.md"
+check "report sets ours beside the thesis" grep -q '91' "$out/report.md"
+
+CGNP_BIN_DIR=$bin "$root/scripts/train.sh" --preset tiny --out "$out" --domain "$domain" > "$out/second.log" 2>&1
+check "a second run trains nothing" test "$(grep -c 'already trained' "$out/second.log")" -eq 5
+
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
