@@ -253,13 +253,13 @@ void DdsDispatcher::Dispatch() {
 void DdsDispatcher::WaitForWork(Clock::time_point& waiting_since) {
   if (workers_alive() > 0 || pending_.empty()) {
     waiting_since = Clock::now();
+    waiting_said_ = -5;
   } else {
     const double waited = std::chrono::duration<double>(Clock::now() - waiting_since).count();
     if (waited > settings_.no_worker_timeout_s())
       throw RunFailure("no matching worker on the domain for " + std::to_string(static_cast<int>(waited)) + " s");
-    static thread_local int last_said = -5;
-    if (static_cast<int>(waited) >= last_said + 5) {
-      last_said = static_cast<int>(waited);
+    if (static_cast<int>(waited) >= waiting_said_ + 5) {
+      waiting_said_ = static_cast<int>(waited);
       spdlog::info("waiting for workers: {} tasks queued, no matching worker (giving up after {} s)",
                    pending_.size(), settings_.no_worker_timeout_s());
     }

@@ -98,6 +98,7 @@ class DdsDispatcher : public Evaluator {
   std::vector<TaskState> state_;
   std::set<size_t> pending_;                   // waiting for a worker, lowest task first
   double slowest_evaluation_s_ = 0;
+  int waiting_said_ = -5;                      // when "waiting for workers" was last logged (s)
 
   // Dispatch counters (summary.json "dispatch").
   std::uint64_t tasks_sent_ = 0, batches_sent_ = 0, reassignments_ = 0, duplicates_ = 0, foreign_run_ = 0,
