@@ -143,6 +143,7 @@ void DdsDispatcher::Accept(const dds::ResultMsg& r, const std::string& worker, s
     return;
   }
   slowest_evaluation_s_ = std::max(slowest_evaluation_s_, r.seconds);
+  mean_evaluation_s_ = mean_evaluation_s_ == 0 ? r.seconds : 0.95 * mean_evaluation_s_ + 0.05 * r.seconds;
   if (!r.ok) {
     ++failed_results_;
     ++t.failures;
@@ -177,6 +178,15 @@ void DdsDispatcher::ReadResults(std::vector<TaskResult>& results, size_t& done) 
     }
     for (const dds::ResultMsg& r : batch.results) Accept(r, batch.worker_id, results, done);
   }
+}
+
+int DdsDispatcher::Window(const Worker& w) const {
+  constexpr double kWorkPerThread = 0.02;   // seconds of work queued per thread
+  const int threads = std::max(1, w.status.threads);
+  int window = 2 * threads;
+  if (mean_evaluation_s_ > 0)
+    window = std::max(window, static_cast<int>(threads * std::ceil(kWorkPerThread / mean_evaluation_s_)));
+  return std::min(window, w.status.capacity);
 }
 
 double DdsDispatcher::Deadline() const {
@@ -223,7 +233,7 @@ void DdsDispatcher::Dispatch() {
     sent = false;
     for (auto& [id, w] : workers_) {
       if (!w.alive || !w.usable || pending_.empty() || !matched.count(w.participant)) continue;
-      const int free = w.status.capacity - static_cast<int>(w.in_flight.size());
+      const int free = Window(w) - static_cast<int>(w.in_flight.size());
       if (free <= 0) continue;
       dds::TaskBatchMsg batch{id, run_id_, content_hash_, {}};
       const size_t limit = std::min<size_t>(free, settings_.batch_size());

@@ -21,9 +21,10 @@ namespace cgnp {
 //   - workers advertise themselves on cgnp_worker_status; only those whose build
 //     fingerprint and protocol version match the coordinator's are used (the others are
 //     logged once, with the reason);
-//   - each task goes to one worker, once the worker's task reader is matched, in batches of at most batch_size, never more than the
-//     worker's advertised capacity at once, round-robin so every worker gets work; a worker
-//     that joins mid-generation is used on the next pass (within 0.1 s);
+//   - each task goes to one worker, once the worker's task reader is matched, in batches of
+//     at most batch_size, never more than the worker's advertised capacity at once (nor
+//     more than Window allows), round-robin so every worker gets work; a worker that joins
+//     mid-generation is used on the next pass (within 0.1 s);
 //   - a worker that dies, is stopped or cut off (its status instance loses liveliness, after
 //     the participant lease) or holds a task past the deadline (max(reassign_bound_s,
 //     4 x the slowest evaluation seen), or dispatch.task_timeout_s when set) has its tasks
@@ -77,6 +78,10 @@ class DdsDispatcher : public Evaluator {
   std::set<std::string> MatchedTaskReaders() const;
   void WaitForWork(Clock::time_point& waiting_since);
   double Deadline() const;
+  // How many tasks `w` may hold: its advertised capacity, but no more than about 20 ms of
+  // work per thread once evaluation times are known (at least 2 per thread), so that a
+  // generation's last tasks do not wait in one worker's queue while another is idle.
+  int Window(const Worker& w) const;
 
   dds_entity_t participant_;
   pb::RunDefinition definition_;
@@ -98,6 +103,7 @@ class DdsDispatcher : public Evaluator {
   std::vector<TaskState> state_;
   std::set<size_t> pending_;                   // waiting for a worker, lowest task first
   double slowest_evaluation_s_ = 0;
+  double mean_evaluation_s_ = 0;               // moving average; 0 until the first result
   int waiting_said_ = -5;                      // when "waiting for workers" was last logged (s)
 
   // Dispatch counters (summary.json "dispatch").

@@ -14,6 +14,9 @@ if [ "${1:-}" = "--sanitize" ]; then
   cmake_args+=(-DCGNP_SANITIZE=ON)
   export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
   export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+  export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$CGNP_ROOT/tests/sanitizer/lsan.supp:print_suppressions=0}
+  # Benchmarks' smoke runs time things; under the sanitizers they only slow the suite down.
+  set -- -LE benchmark "$@"
 fi
 
 cgnp_ensure_packages

@@ -65,7 +65,7 @@ gtest_discover_tests(cgnp_worker_service_tests DISCOVERY_TIMEOUT 60 PROPERTIES T
 # itself is not a test (scripts/bench.sh runs it).
 add_test(NAME cgnp_sim_bench_smoke
          COMMAND cgnp-sim-bench --benchmark_filter=GoalDefending --benchmark_min_time=0.01)
-set_tests_properties(cgnp_sim_bench_smoke PROPERTIES TIMEOUT 120)
+set_tests_properties(cgnp_sim_bench_smoke PROPERTIES TIMEOUT 120 LABELS benchmark)
 
 # A smoke run of the dispatch benchmark (coordinator/bench) at tiny sizes, on DDS domains
 # 216-219 over loopback: that it runs and that DDS and in-process results agree bit for bit.
@@ -73,7 +73,7 @@ set_tests_properties(cgnp_sim_bench_smoke PROPERTIES TIMEOUT 120)
 add_test(NAME cgnp_dispatch_bench_smoke
          COMMAND cgnp-dispatch-bench --quick --domain 216
                  --dds-config ${PROJECT_SOURCE_DIR}/configs/dds/loopback.xml)
-set_tests_properties(cgnp_dispatch_bench_smoke PROPERTIES TIMEOUT 120)
+set_tests_properties(cgnp_dispatch_bench_smoke PROPERTIES TIMEOUT 120 LABELS benchmark)
 
 # Tests of `cgnp-coordinator report`: a tiny stage trained by the real coordinator, then its
 # report and the pipeline's, read back (PNG headers, SVG as XML, DOT, JSON, Markdown).

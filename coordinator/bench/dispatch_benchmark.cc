@@ -3,35 +3,40 @@
 //
 //   1. Raw Cyclone DDS. The same samples the trainer sends, TaskBatch (13-gene genomes) and
 //      ResultBatch, written by a participant of this process and echoed by another process
-//      with its own participant (this binary with --echo: it answers every TaskBatch with
-//      one ResultBatch, fitness = sum of the genome), on the project's topics and QoS
-//      (common/dds/topics.cc) through the project's sample conversions (common/dds/
-//      messages.cc). The round trip with one sample in flight (mean, p50, p99) of 16 tasks
-//      and of 1 task, and the rate with as many samples of as many tasks in flight as each
-//      measurement of part 2 has (capacity c per worker and batch_size b: samples of
-//      min(c, b) tasks, workers x c / min(c, b) of them), its reference.
+//      with its own participant (this binary with --echo: like a worker it answers all the
+//      tasks it took at once in one ResultBatch, fitness = sum of the genome), on the
+//      project's topics and QoS (common/dds/topics.cc) through the project's sample
+//      conversions (common/dds/messages.cc). The round trip with one sample in flight (mean,
+//      p50, p99) of 16 tasks and of 1 task, and the rate with as many samples of as many tasks
+//      in flight as each measurement of part 2 has (capacity c per worker and batch_size b:
+//      samples of min(c, b) tasks, workers x c / min(c, b) of them): its reference. With the
+//      CPU time (user and kernel) and context switches per task of both processes.
 //   2. Dispatch capacity. cgnp::DdsDispatcher::EvaluateAll with many tasks (20,000 genomes of
-//      the Goal Defending template, 13 genes) against real worker processes (2 x
-//      `cgnp-worker serve --threads 1 --test-noop-evaluation`), at the defaults
-//      (dispatch.batch_size 16, worker capacity 2 x threads) and at one task per sample
-//      (batch_size 1), then again with workers started with --capacity N. Tasks per second,
-//      the tasks per sample actually sent, the CPU time per task in this process (dispatcher
-//      and Cyclone's threads) and in the workers, and the rate as a share of the raw rate
-//      with the same samples in flight. Every result is checked (fitness = sum of genome).
+//      the Goal Defending template, 13 genes; 3 times, the median counts) against real worker
+//      processes (2 x `cgnp-worker serve --threads 1 --test-noop-evaluation`), at the defaults
+//      (dispatch.batch_size 16, worker capacity 32 x threads, the coordinator's window shrinking it for slow evaluations) and at one task per sample
+//      (batch_size 1), then again with workers started with --capacity N (16 and 64 unless
+//      told). Tasks per second, the tasks per sample actually sent, the CPU time per task in
+//      this process (dispatcher and Cyclone's threads) and in the workers, context switches
+//      per task, and the rate as a share of the raw rate with the same samples in flight.
+//      Every result is checked (fitness = sum of the genome).
 //   3. Efficiency. Real Goal Defending evaluations (configs/smoke.textproto's template and
-//      configs/scenarios/goal_defending.textproto at 200 shots; a few hundred distinct random
-//      genomes drawn by cgnp::GeneticAlgorithm::InitialPopulation) on 2 local workers over
-//      DDS (1 thread each) against cgnp::InProcessEvaluator on 2 threads, the same genomes,
-//      in rounds A B B A so that a drift in the machine's speed hits both alike. Evaluations
-//      per second of each, the ratio DDS / in-process, and how busy the evaluation threads
-//      were. The results must be bit-identical (fitness and every metric): otherwise the
-//      program says so and exits 1.
+//      configs/scenarios/goal_defending.textproto at 200 shots; 200 distinct random genomes
+//      drawn by cgnp::GeneticAlgorithm::InitialPopulation) on 2 local workers over DDS (1
+//      thread each) against cgnp::InProcessEvaluator on 2 threads, the same genomes, in
+//      rounds A B B A over chunks of 100 genomes, so that a drift in the machine's speed hits
+//      both alike. Evaluations per second of each and the ratio DDS / in-process (of the
+//      totals, and the median of the chunks'); how busy the evaluation threads were,
+//      the CPU time per evaluation (this process and the workers) and the share of the two
+//      cores used, since other processes on the machine skew the wall-clock ratio (the CPU
+//      ratio does not depend on them). The results must be bit-identical (fitness and every
+//      metric) over every round: otherwise the program says so and exits 1.
 //
 // Every participant uses the loopback config (--dds-config, default configs/dds/
 // loopback.xml of the source tree), passed on to every process started; the parts use DDS
 // domains D .. D+3 (--domain D, default 210; all within 200..219). Worker and echo logs go
 // to a temporary folder, kept and named when something fails. --quick makes every part tiny
-// (for ctest's smoke run). A full run takes about a minute on two cores.
+// (for ctest's smoke run, a few seconds). A full run takes under a minute on two cores.
 #include <fcntl.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
@@ -98,7 +103,8 @@ struct Options {
   int workers = 2;
   int worker_threads = 1;
   int tasks = 20000;
-  std::vector<int> capacities = {64};
+  int repetitions = 3;
+  std::vector<int> capacities = {16, 64};
   int raw_round_trips = 3000;
   int genomes = 200;
   int shots = 200;
@@ -154,6 +160,18 @@ class Table {
 
 // --- Processes ---------------------------------------------------------------------------
 
+struct Cpu {
+  double user = 0, sys = 0;
+  double total() const { return user + sys; }
+  Cpu operator-(const Cpu& o) const { return {user - o.user, sys - o.sys}; }
+  Cpu operator*(double k) const { return {user * k, sys * k}; }
+};
+
+// "37.5 (62% sys)".
+std::string CpuText(const Cpu& c) {
+  return Fixed(c.total(), 1) + " (" + (c.total() > 0 ? Fixed(100 * c.sys / c.total(), 0) : "0") + "% sys)";
+}
+
 // A child process (stdout and stderr to `log`), sent SIGTERM when the benchmark dies
 // (PR_SET_PDEATHSIG) and stopped (SIGTERM, then SIGKILL after 5 s) when the object goes.
 class Child {
@@ -196,12 +214,12 @@ class Child {
     return !reaped_;
   }
 
-  // User + system CPU seconds of every thread so far (/proc/PID/stat).
-  double CpuSeconds() const {
+  // User and system CPU seconds of every thread so far (/proc/PID/stat).
+  Cpu CpuSeconds() const {
     std::ifstream in("/proc/" + std::to_string(pid_) + "/stat");
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     const size_t close = text.rfind(')');
-    if (close == std::string::npos) return 0;
+    if (close == std::string::npos) return {};
     std::istringstream fields(text.substr(close + 2));
     std::string field;
     double utime = 0, stime = 0;
@@ -212,7 +230,22 @@ class Child {
         break;
       }
     }
-    return (utime + stime) / static_cast<double>(::sysconf(_SC_CLK_TCK));
+    const double tick = static_cast<double>(::sysconf(_SC_CLK_TCK));
+    return {utime / tick, stime / tick};
+  }
+
+  // Context switches (voluntary and not) of its threads alive now (/proc/PID/task/*/status).
+  double Switches() const {
+    double n = 0;
+    std::error_code ec;
+    for (const auto& task : std::filesystem::directory_iterator("/proc/" + std::to_string(pid_) + "/task", ec)) {
+      std::ifstream in(task.path() / "status");
+      std::string line;
+      while (std::getline(in, line))
+        if (line.starts_with("voluntary_ctxt_switches:") || line.starts_with("nonvoluntary_ctxt_switches:"))
+          n += std::stod(line.substr(line.find(':') + 1));
+    }
+    return n;
   }
 
   void Stop() {
@@ -237,15 +270,30 @@ class Child {
   bool reaped_ = false;
 };
 
+// The first three fields of /proc/loadavg.
+std::string LoadAverage() {
+  std::ifstream in("/proc/loadavg");
+  std::string a, b, c;
+  in >> a >> b >> c;
+  return a + " " + b + " " + c;
+}
+
 std::string SelfBinary() {
   return std::filesystem::read_symlink("/proc/self/exe").string();
 }
 
-double SelfCpuSeconds() {
+// Context switches (voluntary and not) of every thread of this process so far.
+double SelfSwitches() {
+  rusage usage{};
+  ::getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_nvcsw + usage.ru_nivcsw);
+}
+
+Cpu SelfCpuSeconds() {
   rusage usage{};
   ::getrusage(RUSAGE_SELF, &usage);
   auto s = [](const timeval& t) { return static_cast<double>(t.tv_sec) + t.tv_usec / 1e6; };
-  return s(usage.ru_utime) + s(usage.ru_stime);
+  return {s(usage.ru_utime), s(usage.ru_stime)};
 }
 
 // The worker processes of one part.
@@ -262,10 +310,19 @@ class Workers {
       children_.push_back(std::make_unique<Child>(args, log));
     }
   }
-  double CpuSeconds() const {
-    double s = 0;
-    for (const auto& c : children_) s += c->CpuSeconds();
+  Cpu CpuSeconds() const {
+    Cpu s;
+    for (const auto& c : children_) {
+      const Cpu one = c->CpuSeconds();
+      s.user += one.user;
+      s.sys += one.sys;
+    }
     return s;
+  }
+  double Switches() const {
+    double n = 0;
+    for (const auto& c : children_) n += c->Switches();
+    return n;
   }
   void CheckRunning() {
     for (const auto& c : children_)
@@ -324,11 +381,13 @@ struct RawRow {
   int samples = 0;
   double mean_us = 0, p50_us = 0, p99_us = 0;
   double tasks_per_s = 0;
+  Cpu cpu;               // per task, us: this process and the echo
+  double switches = 0;   // context switches per task, both processes
 };
 
 class RawClient {
  public:
-  RawClient(int domain, const std::vector<Genome>& genomes) : genomes_(genomes) {
+  RawClient(int domain, const std::vector<Genome>& genomes, Child& echo) : genomes_(genomes), echo_(echo) {
     using dds::TopicKind;
     participant_ = dds::CreateParticipant(domain);
     const dds_entity_t p = participant_.get();
@@ -342,11 +401,11 @@ class RawClient {
   }
 
   // Pings until the echo answers (both directions matched), then drains.
-  void Connect(Child& echo) {
+  void Connect() {
     const auto deadline = Clock::now() + 30s;
     for (;;) {
-      if (!echo.Running()) throw std::runtime_error("the echo process exited; see " + echo.log());
-      if (Clock::now() > deadline) throw std::runtime_error("the echo process did not answer in 30 s; see " + echo.log());
+      if (!echo_.Running()) throw std::runtime_error("the echo process exited; see " + echo_.log());
+      if (Clock::now() > deadline) throw std::runtime_error("the echo process did not answer in 30 s; see " + echo_.log());
       Send(1);
       const auto until = Clock::now() + 200ms;
       bool answered = false;
@@ -364,9 +423,11 @@ class RawClient {
   RawRow RoundTrips(int batch, int n) {
     RoundTripsOnce(batch, std::max(50, n / 10), nullptr);   // warm-up
     std::vector<double> us;
+    const Usage before = Now();
     RoundTripsOnce(batch, n, &us);
-    std::sort(us.begin(), us.end());
     RawRow row;
+    Cost(before, static_cast<double>(n) * batch, row);
+    std::sort(us.begin(), us.end());
     row.batch = batch;
     row.samples = n;
     row.mean_us = std::accumulate(us.begin(), us.end(), 0.0) / us.size();
@@ -379,8 +440,10 @@ class RawClient {
   // `window` samples in flight: a new one for every answer; `n` samples in all.
   RawRow Pipelined(int batch, int window, int n) {
     PipelinedOnce(batch, window, std::max(50, n / 10));   // warm-up
+    const Usage before = Now();
     const double s = PipelinedOnce(batch, window, n);
     RawRow row;
+    Cost(before, static_cast<double>(n) * batch, row);
     row.batch = batch;
     row.window = window;
     row.samples = n;
@@ -390,6 +453,20 @@ class RawClient {
   }
 
  private:
+  struct Usage {
+    Cpu cpu;
+    double switches = 0;
+  };
+  Usage Now() const {
+    const Cpu self = SelfCpuSeconds(), echo = echo_.CpuSeconds();
+    return {{self.user + echo.user, self.sys + echo.sys}, SelfSwitches() + echo_.Switches()};
+  }
+  void Cost(const Usage& before, double tasks, RawRow& row) const {
+    const Usage after = Now();
+    row.cpu = (after.cpu - before.cpu) * (1e6 / tasks);
+    row.switches = (after.switches - before.switches) / tasks;
+  }
+
   void Send(int batch) {
     dds::TaskBatchMsg msg{"echo", "raw", 1, {}};
     msg.tasks.reserve(batch);
@@ -447,6 +524,7 @@ class RawClient {
   }
 
   const std::vector<Genome>& genomes_;
+  Child& echo_;
   std::uint64_t next_id_ = 1;
   dds::Entity participant_, task_topic_, result_topic_, writer_, reader_, waitset_, condition_;
 };
@@ -512,10 +590,12 @@ struct DispatchRow {
   int capacity = 0;            // per worker
   bool default_capacity = false;
   int batch_size = 0;
-  double tasks_per_s = 0;
+  std::vector<double> rates;   // tasks/s of each repetition
+  double tasks_per_s = 0;      // their median
   double tasks_per_sample = 0;
-  std::uint64_t samples = 0;
-  double coordinator_cpu_us = 0, worker_cpu_us = 0;   // per task
+  std::uint64_t samples = 0;   // per repetition
+  Cpu coordinator_cpu, worker_cpu;   // per task, us
+  double switches = 0;         // context switches per task, this process and the workers
   std::uint64_t reassignments = 0;
 };
 
@@ -531,32 +611,41 @@ std::vector<DispatchRow> RunDispatchSet(const Options& o, const Setup& setup, co
     settings.set_no_worker_timeout_s(30);
     DdsDispatcher dispatcher(participant.get(), setup.plan.definition, settings, nullptr);
     WarmUp(dispatcher, workers, o.workers, genomes, next_id, 256);
-    const nlohmann::json before = dispatcher.Counters();
-    const std::vector<EvaluationTask> tasks = Tasks(genomes, next_id, o.tasks);
-    const double cpu0 = SelfCpuSeconds(), wcpu0 = workers.CpuSeconds();
-    const auto start = Clock::now();
-    const std::vector<TaskResult> results = dispatcher.EvaluateAll(tasks);
-    const double s = Seconds(Clock::now() - start);
-    const double cpu = SelfCpuSeconds() - cpu0, wcpu = workers.CpuSeconds() - wcpu0;
-    workers.CheckRunning();
-    for (size_t i = 0; i < tasks.size(); ++i) {
-      const double expected = std::accumulate(tasks[i].genome.begin(), tasks[i].genome.end(), 0.0);
-      if (!results[i].ok || results[i].fitness != expected)
-        throw std::runtime_error("dispatch: task " + std::to_string(tasks[i].task_id) + " came back wrong (" +
-                                 (results[i].ok ? "fitness " + std::to_string(results[i].fitness) : results[i].error) +
-                                 ")");
-    }
-    const nlohmann::json after = dispatcher.Counters();
     DispatchRow row;
-    row.capacity = capacity > 0 ? capacity : 2 * o.worker_threads;
+    row.capacity = capacity > 0 ? capacity : 32 * o.worker_threads;
     row.default_capacity = capacity == 0;
     row.batch_size = static_cast<int>(settings.batch_size());
-    row.tasks_per_s = tasks.size() / s;
-    row.samples = after["batches_sent"].get<std::uint64_t>() - before["batches_sent"].get<std::uint64_t>();
+    const nlohmann::json before = dispatcher.Counters();
+    const Cpu cpu0 = SelfCpuSeconds(), wcpu0 = workers.CpuSeconds();
+    const double switches0 = SelfSwitches() + workers.Switches();
+    for (int rep = 0; rep < o.repetitions; ++rep) {
+      const std::vector<EvaluationTask> tasks = Tasks(genomes, next_id, o.tasks);
+      const auto start = Clock::now();
+      const std::vector<TaskResult> results = dispatcher.EvaluateAll(tasks);
+      row.rates.push_back(tasks.size() / Seconds(Clock::now() - start));
+      for (size_t i = 0; i < tasks.size(); ++i) {
+        const double expected = std::accumulate(tasks[i].genome.begin(), tasks[i].genome.end(), 0.0);
+        if (!results[i].ok || results[i].fitness != expected)
+          throw std::runtime_error("dispatch: task " + std::to_string(tasks[i].task_id) + " came back wrong (" +
+                                   (results[i].ok ? "fitness " + std::to_string(results[i].fitness) : results[i].error) +
+                                   ")");
+      }
+    }
+    // CPU and switches include the checks above (well under 1 us a task).
+    const double n = static_cast<double>(o.tasks) * o.repetitions;
+    const Cpu cpu = SelfCpuSeconds() - cpu0, wcpu = workers.CpuSeconds() - wcpu0;
+    row.switches = (SelfSwitches() + workers.Switches() - switches0) / n;
+    workers.CheckRunning();
+    const nlohmann::json after = dispatcher.Counters();
+    std::vector<double> sorted = row.rates;
+    std::sort(sorted.begin(), sorted.end());
+    row.tasks_per_s = sorted[sorted.size() / 2];
+    const std::uint64_t batches = after["batches_sent"].get<std::uint64_t>() - before["batches_sent"].get<std::uint64_t>();
     const std::uint64_t sent = after["tasks_sent"].get<std::uint64_t>() - before["tasks_sent"].get<std::uint64_t>();
-    row.tasks_per_sample = row.samples ? static_cast<double>(sent) / row.samples : 0;
-    row.coordinator_cpu_us = cpu / tasks.size() * 1e6;
-    row.worker_cpu_us = wcpu / tasks.size() * 1e6;
+    row.samples = batches / o.repetitions;
+    row.tasks_per_sample = batches ? static_cast<double>(sent) / batches : 0;
+    row.coordinator_cpu = cpu * (1e6 / n);
+    row.worker_cpu = wcpu * (1e6 / n);
     row.reassignments = after["reassignments"].get<std::uint64_t>() - before["reassignments"].get<std::uint64_t>();
     rows.push_back(row);
   }
@@ -564,13 +653,6 @@ std::vector<DispatchRow> RunDispatchSet(const Options& o, const Setup& setup, co
 }
 
 // --- Part 3: efficiency ------------------------------------------------------------------
-
-struct EfficiencyRound {
-  std::string what;
-  double seconds = 0;
-  double busy_s = 0;   // sum of the evaluations' own times
-  int threads = 0;     // evaluation threads in all
-};
 
 bool SameBits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
 
@@ -600,6 +682,7 @@ std::string Compare(const std::vector<TaskResult>& a, const std::vector<TaskResu
 int RunBenchmark(Options o) {
   if (o.quick) {
     o.tasks = 2000;
+    o.repetitions = 1;
     o.raw_round_trips = 200;
     o.genomes = 8;
     o.shots = 20;
@@ -627,7 +710,8 @@ int RunBenchmark(Options o) {
     const Setup setup = LoadSetup(o);
     std::printf("cgnp-dispatch-bench%s: %d usable cores; %s; DDS domains %d..%d\n", o.quick ? " --quick" : "",
                 UsableCores(), config_line.c_str(), o.domain, o.domain + 3);
-    std::printf("template %s: %zu genes\n\n", setup.plan.definition.network().name().c_str(), setup.genes.size());
+    std::printf("template %s: %zu genes; load average before: %s\n\n", setup.plan.definition.network().name().c_str(),
+                setup.genes.size(), LoadAverage().c_str());
     const std::vector<Genome> task_genomes = DrawGenomes(setup.genes, std::min(o.tasks, 20000), o.seed, false);
 
     // Part 1. Beside the round trips of single samples, the rates with as many samples of
@@ -647,8 +731,8 @@ int RunBenchmark(Options o) {
                   setup.genes.size());
       Child echo({SelfBinary(), "--echo", "--domain", std::to_string(o.domain), "--dds-config", o.dds_config},
                  log_dir + "/echo.log");
-      RawClient client(o.domain, task_genomes);
-      client.Connect(echo);
+      RawClient client(o.domain, task_genomes, echo);
+      client.Connect();
       std::set<std::pair<int, int>, std::greater<>> pipelined;   // (tasks per sample, samples in flight)
       for (const int c : capacities)
         for (const int b : {default_batch, 1}) pipelined.insert(in_flight(c, b));
@@ -660,11 +744,12 @@ int RunBenchmark(Options o) {
       for (const auto& [per_sample, window] : pipelined)
         if (per_sample != default_batch && per_sample != 1)
           raw.push_back(client.Pipelined(per_sample, window, std::max(o.raw_round_trips * 2, window * 20)));
-      Table t({"tasks/sample", "samples in flight", "samples", "round trip us: mean", "p50", "p99", "tasks/s"});
+      Table t({"tasks/sample", "samples in flight", "samples", "round trip us: mean", "p50", "p99", "tasks/s",
+               "CPU us/task, both sides", "ctx switches/task"});
       for (const RawRow& r : raw)
         t.Add({std::to_string(r.batch), std::to_string(r.window), Thousands(r.samples), Fixed(r.mean_us, 1),
                r.window == 1 ? Fixed(r.p50_us, 1) : "-", r.window == 1 ? Fixed(r.p99_us, 1) : "-",
-               Thousands(r.tasks_per_s)});
+               Thousands(r.tasks_per_s), CpuText(r.cpu), Fixed(r.switches, 2)});
       t.Print();
       std::printf("  (with several samples in flight, the round trip is the mean time a sample spends in flight)\n\n");
     }
@@ -677,23 +762,26 @@ int RunBenchmark(Options o) {
     // Part 2.
     bool target_missed = false;
     if (all || o.part == "dispatch") {
-      std::printf("2. Dispatch capacity: DdsDispatcher::EvaluateAll(%s tasks) on %d workers "
-                  "(cgnp-worker serve --threads %d --test-noop-evaluation)\n",
-                  Thousands(o.tasks).c_str(), o.workers, o.worker_threads);
+      std::printf("2. Dispatch capacity: DdsDispatcher::EvaluateAll(%s tasks), %d times each (the median counts), on %d\n"
+                  "   workers (cgnp-worker serve --threads %d --test-noop-evaluation)\n",
+                  Thousands(o.tasks).c_str(), o.repetitions, o.workers, o.worker_threads);
       std::vector<DispatchRow> rows = RunDispatchSet(o, setup, task_genomes, log_dir, o.domain + 1, 0);
       for (int capacity : o.capacities)
         for (const DispatchRow& r : RunDispatchSet(o, setup, task_genomes, log_dir, o.domain + 2, capacity))
           rows.push_back(r);
-      Table t({"worker capacity", "batch_size", "tasks/s", "tasks/sample sent", "samples", "reassigned",
-               "coordinator CPU us/task", "workers CPU us/task", "of raw DDS, same samples in flight"});
+      Table t({"worker capacity", "batch_size", "tasks/s", "(min - max)", "tasks/sample", "samples", "reassigned",
+               "coordinator CPU us/task", "workers CPU us/task", "ctx switches/task", "of raw, same in flight"});
       for (const DispatchRow& r : rows) {
         const auto key = in_flight(r.capacity, r.batch_size);
         const double ref = raw_rate(key);
-        t.Add({std::to_string(r.capacity) + (r.default_capacity ? " (default, 2 x threads)" : " (--capacity)"),
+        t.Add({std::to_string(r.capacity) + (r.default_capacity ? " (default, 32 x threads)" : " (--capacity)"),
                std::to_string(r.batch_size) + (r.batch_size == static_cast<int>(setup.plan.config.dispatch().batch_size())
                                                    ? " (default)" : ""),
-               Thousands(r.tasks_per_s), Fixed(r.tasks_per_sample, 2), Thousands(static_cast<double>(r.samples)),
-               std::to_string(r.reassignments), Fixed(r.coordinator_cpu_us, 1), Fixed(r.worker_cpu_us, 1),
+               Thousands(r.tasks_per_s),
+               "(" + Thousands(*std::min_element(r.rates.begin(), r.rates.end())) + " - " +
+                   Thousands(*std::max_element(r.rates.begin(), r.rates.end())) + ")",
+               Fixed(r.tasks_per_sample, 2), Thousands(static_cast<double>(r.samples)),
+               std::to_string(r.reassignments), CpuText(r.coordinator_cpu), CpuText(r.worker_cpu), Fixed(r.switches, 1),
                ref > 0 ? Fixed(100 * r.tasks_per_s / ref, 1) + "% (" + std::to_string(key.second) + " x " +
                              std::to_string(key.first) + ")"
                        : "-"});
@@ -705,18 +793,20 @@ int RunBenchmark(Options o) {
       std::printf("  target >= 50,000 tasks/s at the defaults: %s (%s tasks/s)\n", met ? "met" : "MISSED",
                   Thousands(defaults.tasks_per_s).c_str());
       if (!met) {
-        const DispatchRow* best = nullptr;
+        const Cpu per_task{defaults.coordinator_cpu.user + defaults.worker_cpu.user,
+                           defaults.coordinator_cpu.sys + defaults.worker_cpu.sys};
+        std::printf("  at the default capacity of %d tasks per worker a sample carries %.2f tasks, not %d; each task then\n"
+                    "  costs %.1f us of CPU (coordinator and workers, %.0f%% of it in the kernel: sending, receiving and\n"
+                    "  waking threads per sample), so %d cores dispatch at most ~%s tasks/s;\n",
+                    defaults.capacity, defaults.tasks_per_sample, defaults.batch_size, per_task.total(),
+                    100 * per_task.sys / per_task.total(), UsableCores(),
+                    Thousands(UsableCores() * 1e6 / per_task.total()).c_str());
+        std::string with;
         for (const DispatchRow& r : rows)
-          if (!r.default_capacity && r.batch_size == defaults.batch_size && (!best || r.tasks_per_s > best->tasks_per_s))
-            best = &r;
-        std::printf("  at the default capacity of %d tasks per worker, every sample carries %.2f tasks, not %d, and a\n"
-                    "  worker idles while its results travel back;",
-                    defaults.capacity, defaults.tasks_per_sample, defaults.batch_size);
-        if (best)
-          std::printf(" with cgnp-worker serve --capacity %d: %s tasks/s (%s).\n", best->capacity,
-                      Thousands(best->tasks_per_s).c_str(), best->tasks_per_s >= 50000 ? "target met" : "still short");
-        else
-          std::printf(" try cgnp-worker serve --capacity N.\n");
+          if (!r.default_capacity && r.batch_size == defaults.batch_size)
+            with += std::string(with.empty() ? "" : ",") + "\n    --capacity " + std::to_string(r.capacity) + ": " +
+                    Thousands(r.tasks_per_s) + " tasks/s (" + (r.tasks_per_s >= 50000 ? "target met" : "short") + ")";
+        std::printf("  with workers started with%s\n", with.empty() ? " a larger --capacity N" : with.c_str());
       }
       std::printf("\n");
     }
@@ -748,57 +838,100 @@ int RunBenchmark(Options o) {
       WarmUp(dispatcher, workers, o.workers, warm, next_id, warm.size());
       in_process.EvaluateAll(Tasks(warm, next_id, warm.size()));
 
-      std::vector<TaskResult> reference;   // the first round's, in-process
-      std::vector<EfficiencyRound> rounds;
-      double total[2] = {0, 0}, busy[2] = {0, 0};
-      size_t compared = 0;
-      std::string difference;
-      for (const bool dds_round : {false, true, true, false}) {   // A B B A
-        const std::vector<EvaluationTask> tasks = Tasks(genomes, next_id, genomes.size());
-        const auto start = Clock::now();
-        const std::vector<TaskResult> results =
-            dds_round ? dispatcher.EvaluateAll(tasks) : in_process.EvaluateAll(tasks);
-        const double s = Seconds(Clock::now() - start);
-        if (dds_round) workers.CheckRunning();
-        double b = 0;
-        for (const TaskResult& r : results) b += r.seconds;
-        rounds.push_back({dds_round ? "DDS, " + std::to_string(o.workers) + " workers x 1 thread" : "in-process, 2 threads",
-                          s, b, dds_round ? o.workers : 2});
-        total[dds_round] += s;
-        busy[dds_round] += b;
-        if (reference.empty()) {
-          reference = results;
-        } else if (difference.empty()) {
-          size_t values = 0;
-          difference = Compare(reference, results, values);
-          if (!difference.empty()) difference = rounds.back().what + " (round " + std::to_string(rounds.size()) + "): " + difference;
-          compared = values;
+      // Rounds A B B A (A in-process, B over DDS) over chunks of 100 genomes (about a GA
+      // generation: 120 by default), so that a burst of load from other processes hits few
+      // rounds, and both kinds alike.
+      const size_t chunk = std::min<size_t>(100, genomes.size());
+      const size_t chunks = (genomes.size() + chunk - 1) / chunk;
+      constexpr bool kOrder[4] = {false, true, true, false};
+      std::vector<std::vector<TaskResult>> results(4, std::vector<TaskResult>(genomes.size()));
+      struct Chunk {
+        double seconds[2] = {0, 0}, cpu[2] = {0, 0};
+        size_t size = 0;
+      };
+      std::vector<Chunk> per_chunk(chunks);
+      double total[2] = {0, 0}, busy[2] = {0, 0}, cpu_total[2] = {0, 0};
+      double least_share = 1;
+      for (size_t c = 0; c < chunks; ++c) {
+        const size_t first = c * chunk, last = std::min(genomes.size(), first + chunk);
+        const std::vector<Genome> part(genomes.begin() + first, genomes.begin() + last);
+        per_chunk[c].size = part.size();
+        for (int round = 0; round < 4; ++round) {
+          const bool dds_round = kOrder[round];
+          const std::vector<EvaluationTask> tasks = Tasks(part, next_id, part.size());
+          const Cpu cpu0 = SelfCpuSeconds(), wcpu0 = workers.CpuSeconds();
+          const auto start = Clock::now();
+          std::vector<TaskResult> r = dds_round ? dispatcher.EvaluateAll(tasks) : in_process.EvaluateAll(tasks);
+          const double seconds = Seconds(Clock::now() - start);
+          const double cpu = (SelfCpuSeconds() - cpu0).total() + (workers.CpuSeconds() - wcpu0).total();
+          if (dds_round) workers.CheckRunning();
+          for (const TaskResult& t : r) busy[dds_round] += t.seconds;
+          per_chunk[c].seconds[dds_round] += seconds;
+          per_chunk[c].cpu[dds_round] += cpu;
+          total[dds_round] += seconds;
+          cpu_total[dds_round] += cpu;
+          least_share = std::min(least_share, cpu / (2 * seconds));
+          std::move(r.begin(), r.end(), results[round].begin() + first);
         }
       }
-      Table t({"round", "evaluator", "seconds", "evaluations/s", "evaluation threads busy"});
-      for (size_t i = 0; i < rounds.size(); ++i)
-        t.Add({std::to_string(i + 1), rounds[i].what, Fixed(rounds[i].seconds, 3), Fixed(genomes.size() / rounds[i].seconds, 1),
-               Fixed(100 * rounds[i].busy_s / (rounds[i].threads * rounds[i].seconds), 1) + "%"});
-      const double n = 2.0 * genomes.size();
-      t.Add({"all", "in-process, 2 threads", Fixed(total[0], 3), Fixed(n / total[0], 1),
-             Fixed(100 * busy[0] / (2 * total[0]), 1) + "%"});
-      t.Add({"all", "DDS, " + std::to_string(o.workers) + " workers x 1 thread", Fixed(total[1], 3), Fixed(n / total[1], 1),
-             Fixed(100 * busy[1] / (o.workers * total[1]), 1) + "%"});
+      std::string difference;
+      size_t compared = 0;
+      for (int round = 1; round < 4 && difference.empty(); ++round) {
+        difference = Compare(results[0], results[round], compared);
+        if (!difference.empty())
+          difference = std::string(kOrder[round] ? "over DDS" : "in-process, again") + " (round " +
+                       std::to_string(round + 1) + " of A B B A): " + difference;
+      }
+
+      Table t({"genomes", "in-process s (A + A)", "DDS s (B + B)", "ratio DDS / in-process", "CPU used: in-process",
+               "DDS"});
+      std::vector<double> ratios;
+      for (size_t c = 0; c < chunks; ++c) {
+        const Chunk& k = per_chunk[c];
+        ratios.push_back(k.seconds[0] / k.seconds[1]);
+        t.Add({std::to_string(c * chunk + 1) + "-" + std::to_string(c * chunk + k.size), Fixed(k.seconds[0], 3),
+               Fixed(k.seconds[1], 3), Fixed(ratios.back(), 3), Fixed(100 * k.cpu[0] / (2 * k.seconds[0]), 1) + "%",
+               Fixed(100 * k.cpu[1] / (2 * k.seconds[1]), 1) + "%"});
+      }
       t.Print();
+      std::printf("\n");
+      const double n = 2.0 * genomes.size();
+      Table sum({"evaluator", "evaluations", "seconds", "evaluations/s", "evaluation threads busy", "CPU ms/evaluation",
+                 "CPU used of 2 cores"});
+      sum.Add({"in-process, 2 threads", Thousands(n), Fixed(total[0], 3), Fixed(n / total[0], 1),
+               Fixed(100 * busy[0] / (2 * total[0]), 1) + "%", Fixed(1e3 * cpu_total[0] / n, 2),
+               Fixed(100 * cpu_total[0] / (2 * total[0]), 1) + "%"});
+      sum.Add({"DDS, " + std::to_string(o.workers) + " workers x 1 thread", Thousands(n), Fixed(total[1], 3),
+               Fixed(n / total[1], 1), Fixed(100 * busy[1] / (o.workers * total[1]), 1) + "%",
+               Fixed(1e3 * cpu_total[1] / n, 2), Fixed(100 * cpu_total[1] / (2 * total[1]), 1) + "%"});
+      sum.Print();
       const double ratio = total[0] / total[1];
       const bool met = ratio >= 0.95;
       target_missed |= !met;
+      std::sort(ratios.begin(), ratios.end());
+      const double median = ratios.size() % 2 ? ratios[ratios.size() / 2]
+                                              : (ratios[ratios.size() / 2 - 1] + ratios[ratios.size() / 2]) / 2;
       std::printf("  ratio DDS / in-process (evaluations/s): %.3f; target >= 0.95: %s\n", ratio, met ? "met" : "MISSED");
+      std::printf("  median of the %zu chunks' ratios: %.3f\n", ratios.size(), median);
+      std::printf("  ratio of CPU per evaluation, in-process / DDS (coordinator and workers): %.3f\n",
+                  cpu_total[0] / cpu_total[1]);
+      if (least_share < 0.9)
+        std::printf("  NOTE: a round used only %.0f%% of the 2 cores: other processes were running, and the\n"
+                    "  wall-clock ratio says more about them than about DDS; the CPU ratio does not depend on them.\n",
+                    100 * least_share);
       std::printf("  mean evaluation time: in-process %.2f ms, DDS %.2f ms\n", 1e3 * busy[0] / n, 1e3 * busy[1] / n);
       if (!difference.empty()) {
         differ = true;
         std::printf("  RESULTS DIFFER between in-process and DDS: %s\n", difference.c_str());
       } else {
-        std::printf("  results bit-identical over every round: %zu genomes, %zu values (fitness and metrics) each\n",
+        std::printf("  results bit-identical in all 4 rounds: %zu genomes, %zu values (fitness and metrics) in each\n",
                     genomes.size(), compared);
       }
+      std::printf("\n");
     }
     (void)target_missed;   // targets are reported, not enforced
+    std::printf("load average after: %s (other processes running at the same time skew every figure)\n",
+                LoadAverage().c_str());
     if (differ) {
       keep_logs = true;
       std::fflush(stdout);
@@ -838,6 +971,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--tasks", o.tasks, "Tasks per measured EvaluateAll in part 2")
       ->check(CLI::Range(100, 1000000))
+      ->capture_default_str();
+  app.add_option("--repetitions", o.repetitions, "Measured EvaluateAll calls per setting in part 2 (the median counts)")
+      ->check(CLI::Range(1, 100))
       ->capture_default_str();
   app.add_option("--capacity", o.capacities, "Worker --capacity values tried in part 2 after the default")
       ->check(CLI::Range(1, 100000))

@@ -21,7 +21,7 @@ namespace cgnp {
 
 struct WorkerOptions {
   int threads = 1;            // evaluation threads
-  int capacity = 0;           // tasks per run at once (--capacity); 0: 2 x threads
+  int capacity = 0;           // tasks per run at once (--capacity); 0: 32 x threads
   int domain = 0;             // DDS domain id
   std::string dds_config;     // --dds-config; empty: SelectDdsConfig's choice (loopback default)
   std::string worker_id;      // empty: DefaultWorkerId()
@@ -55,7 +55,7 @@ std::string DefaultWorkerId();
 //   so a run with a long queue does not starve the others.
 // - Publishes its WorkerStatus (keyed by worker_id): at start, when the tasks in hand cross
 //   zero or change by a quarter of the capacity (at most every 100 ms), and at least every
-//   2 s. `capacity` (2 x threads unless set) is the number of tasks the coordinator should give it PER
+//   2 s. `capacity` (32 x threads unless set; the coordinator sends fewer when evaluations are slow) is the number of tasks the coordinator should give it PER
 //   RUN at once (enough to keep every thread busy while results travel back); `in_hand`
 //   counts the tasks it holds over all runs (waiting for a definition, queued or running).
 //   The instance is disposed when the service stops.
@@ -84,7 +84,7 @@ class WorkerService {
 
   const std::string& worker_id() const { return options_.worker_id; }
   const std::string& dds_config() const { return dds_config_; }
-  int capacity() const { return options_.capacity > 0 ? options_.capacity : 2 * options_.threads; }
+  int capacity() const { return options_.capacity > 0 ? options_.capacity : 32 * options_.threads; }
 
   // True when Run() returned with evaluation threads still busy (a hung or long evaluation):
   // the caller should end the process with _exit rather than run static destructors under
