@@ -351,7 +351,7 @@ TEST_F(WorkerServiceTest, EvaluatesTasksLikeInProcessAndStopsOnSigterm) {
   ASSERT_FALSE(status.worker_id.empty());
   EXPECT_TRUE(Contains(status.worker_id, ":" + std::to_string(worker_->pid()) + ":")) << status.worker_id;
   EXPECT_EQ(status.threads, 2);
-  EXPECT_EQ(status.capacity, 4);
+  EXPECT_EQ(status.capacity, 64);   // 32 x threads
   EXPECT_EQ(status.build_fingerprint, kBuildFingerprint);
   EXPECT_EQ(status.protocol_version, cgnp_PROTOCOL_VERSION);
   EXPECT_EQ(status.in_hand, 0);
