@@ -73,7 +73,7 @@ set_tests_properties(cgnp_sim_bench_smoke PROPERTIES TIMEOUT 120 LABELS benchmar
 add_test(NAME cgnp_dispatch_bench_smoke
          COMMAND cgnp-dispatch-bench --quick --domain 216
                  --dds-config ${PROJECT_SOURCE_DIR}/configs/dds/loopback.xml)
-set_tests_properties(cgnp_dispatch_bench_smoke PROPERTIES TIMEOUT 120 LABELS benchmark)
+set_tests_properties(cgnp_dispatch_bench_smoke PROPERTIES TIMEOUT 120 LABELS benchmark RUN_SERIAL TRUE)
 
 # Tests of `cgnp-coordinator report`: a tiny stage trained by the real coordinator, then its
 # report and the pipeline's, read back (PNG headers, SVG as XML, DOT, JSON, Markdown).
