@@ -1,5 +1,6 @@
 #include "dds_dispatcher.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -228,15 +229,21 @@ std::set<std::string> DdsDispatcher::MatchedTaskReaders() const {
 void DdsDispatcher::Dispatch() {
   if (pending_.empty()) return;
   const std::set<std::string> matched = MatchedTaskReaders();
+  auto ready = [&](const Worker& w) { return w.alive && w.usable && matched.count(w.participant) > 0; };
+  const size_t ready_workers = std::count_if(workers_.begin(), workers_.end(), [&](const auto& e) { return ready(e.second); });
+  if (ready_workers == 0) return;
   bool sent = true;
   while (sent && !pending_.empty()) {
     sent = false;
+    // A pass gives each worker at most its share of what is left, so that a small
+    // generation is spread over every worker rather than queued at the first.
+    const size_t share = (pending_.size() + ready_workers - 1) / ready_workers;
     for (auto& [id, w] : workers_) {
-      if (!w.alive || !w.usable || pending_.empty() || !matched.count(w.participant)) continue;
+      if (!ready(w) || pending_.empty()) continue;
       const int free = Window(w) - static_cast<int>(w.in_flight.size());
       if (free <= 0) continue;
       dds::TaskBatchMsg batch{id, run_id_, content_hash_, {}};
-      const size_t limit = std::min<size_t>(free, settings_.batch_size());
+      const size_t limit = std::min({static_cast<size_t>(free), static_cast<size_t>(settings_.batch_size()), share});
       // Prefer tasks that did not already fail on this worker.
       for (auto it = pending_.begin(); it != pending_.end() && batch.tasks.size() < limit;) {
         const size_t i = *it;
