@@ -35,15 +35,8 @@ Evaluation RunGoalDefending(const Network* network, const pb::Scenario& scenario
   }
   Evaluation e;
   e.fitness = ScoreGoalDefending(totals);
-  const double iterations = static_cast<double>(std::max(1L, totals.iterations));
-  e.metrics = {{"shots", static_cast<double>(totals.shots)},
-               {"saves", static_cast<double>(totals.saves)},
-               {"goals", static_cast<double>(totals.goals)},
-               {"timeouts", static_cast<double>(totals.timeouts)},
-               {"save_rate", static_cast<double>(totals.saves) / totals.shots},
-               {"saved_distance_sum_mm", totals.saved_distance_sum_mm},
-               {"mean_intercept_distance_mm", totals.intercept_distance_sum_mm / iterations},
-               {"iterations", static_cast<double>(totals.iterations)}};
+  e.metrics = ShotMetrics(totals);
+  e.metrics["saved_distance_sum_mm"] = totals.saved_distance_sum_mm;
   return e;
 }
 

@@ -69,19 +69,13 @@ Evaluation RunGoalKeeper(const Network* network, const pb::Scenario& scenario, s
   Evaluation e;
   e.fitness = ScoreGoalKeeper(totals, g.goal_entry_penalty());
   const double iterations = static_cast<double>(std::max(1L, totals.iterations));
-  e.metrics = {{"shots", static_cast<double>(totals.shots)},
-               {"saves", static_cast<double>(totals.saves)},
-               {"goals", static_cast<double>(totals.goals)},
-               {"timeouts", static_cast<double>(totals.timeouts)},
-               {"save_rate", static_cast<double>(totals.saves) / totals.shots},
-               {"displacements", static_cast<double>(displacements)},
-               {"recoveries", static_cast<double>(recoveries)},
-               {"time_in_front_s", totals.seconds_in_front},
-               {"seconds_in_goal", totals.seconds_in_goal},
-               {"mean_intercept_distance_mm", totals.intercept_distance_sum_mm / iterations},
-               {"mean_line_distance_mm", totals.line_distance_sum_mm / iterations},
-               {"mean_north_angle_deg", totals.north_angle_sum_deg / iterations},
-               {"iterations", static_cast<double>(totals.iterations)}};
+  e.metrics = ShotMetrics(totals);
+  e.metrics.insert({{"displacements", static_cast<double>(displacements)},
+                    {"recoveries", static_cast<double>(recoveries)},
+                    {"time_in_front_s", totals.seconds_in_front},
+                    {"seconds_in_goal", totals.seconds_in_goal},
+                    {"mean_line_distance_mm", totals.line_distance_sum_mm / iterations},
+                    {"mean_north_angle_deg", totals.north_angle_sum_deg / iterations}});
   return e;
 }
 
