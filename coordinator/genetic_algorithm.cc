@@ -53,10 +53,11 @@ double GeneticAlgorithm::RandomAllele(size_t gene, Random& random) const {
   return alleles.value(random.Below(alleles.size()));
 }
 
-std::vector<Genome> GeneticAlgorithm::InitialPopulation(Random& random) const {
+std::vector<Genome> GeneticAlgorithm::InitialPopulation(Random& random, const std::vector<Genome>& seeds) const {
   std::vector<Genome> population(parameters_.population, Genome(genes_.size()));
   for (Genome& genome : population)
     for (size_t g = genes_.size(); g-- > 0;) genome[g] = RandomAllele(g, random);
+  for (size_t i = 0; i < seeds.size() && i < population.size(); ++i) population[i] = seeds[i];
   return population;
 }
 

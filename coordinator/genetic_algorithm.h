@@ -22,7 +22,8 @@ struct GaParameters {
 
 // The genetic algorithm of GAlib's GASimpleGA with GARealGenome, as the thesis used it
 // (Sections 2.2, 6.2.3), maximising:
-//   - the first population draws every gene uniformly from its allele set;
+//   - the first population draws every gene uniformly from its allele set (then, beyond
+//     GAlib, its first individuals may be replaced by given seed genomes);
 //   - each generation selects parents by roulette wheel on linearly scaled fitness
 //     (GALinearScaling, multiplier 1.2; the wheel over the population sorted best first);
 //   - per pair of parents, with probability p_crossover, uniform crossover gives two
@@ -36,8 +37,10 @@ class GeneticAlgorithm {
  public:
   GeneticAlgorithm(std::vector<GeneInfo> genes, GaParameters parameters);
 
-  // The genomes of the first population.
-  std::vector<Genome> InitialPopulation(Random& random) const;
+  // The genomes of the first population: all drawn at random, then the first
+  // `seeds.size()` replaced by `seeds` (so the other individuals are those of an unseeded
+  // run). Each seed must be a genome of these genes.
+  std::vector<Genome> InitialPopulation(Random& random, const std::vector<Genome>& seeds = {}) const;
 
   // The genomes of the next generation, bred from `population` (evaluated).
   std::vector<Genome> Breed(const std::vector<Individual>& population, Random& random) const;

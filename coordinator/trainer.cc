@@ -108,7 +108,9 @@ void Trainer::Report(const std::string& phase, int generation, const std::vector
 
 void Trainer::StartGa() {
   row_started_ = std::chrono::steady_clock::now();
-  population_ = Evaluated(ga_.InitialPopulation(random_));
+  std::vector<Genome> seeds;
+  if (plan_.config.ga().seed_with_template()) seeds.push_back(Encode(*template_));
+  population_ = Evaluated(ga_.InitialPopulation(random_, seeds));
   generation_ = 0;
   AddRow(0, population_, Seconds(row_started_));
   SaveCheckpoint("ga");
@@ -247,6 +249,8 @@ void Trainer::WriteOutputs(const TrainingOutcome& outcome) {
       {"workers_seen", evaluator_.workers_seen()},
       {"dispatch", evaluator_.Counters()},
   };
+  if (plan_.config.ga().seed_with_template())
+    if (const ResultCache::Entry* e = cache_.Find(Encode(*template_))) summary["template_fitness"] = e->fitness;
   WriteFileAtomically(out_dir_ + "/summary.json", JsonText(summary));
 }
 

@@ -31,7 +31,8 @@ struct TrainingOutcome {
 //   best.textproto     the best network, self-contained;
 //   summary.json       best_fitness, ga_best_fitness, hc_best_fitness,
 //                      hc_local_max_reached, evaluations, best_metrics, wall_seconds,
-//                      workers_seen, status, dispatch counters.
+//                      workers_seen, status, dispatch counters; template_fitness
+//                      when the GA was seeded with the template (GaSettings).
 // Everything but the timings depends only on the plan: results are placed by task, never by
 // arrival, and every random draw comes from the plan's seed; resuming from a checkpoint ends
 // bit-identical to a run never interrupted.

@@ -76,6 +76,11 @@ add_test(NAME cgnp_dispatch_bench_smoke
 set_tests_properties(cgnp_dispatch_bench_smoke PROPERTIES TIMEOUT 120 LABELS benchmark RUN_SERIAL TRUE)
 
 # Tests of `cgnp-coordinator report`: a tiny stage trained by the real coordinator, then its
+# Unit tests of the coordinator's search (tests/coordinator mirrors coordinator/).
+add_executable(cgnp_coordinator_tests coordinator/genetic_algorithm_test.cc)
+target_link_libraries(cgnp_coordinator_tests PRIVATE cgnp_coordinator GTest::gtest_main)
+gtest_discover_tests(cgnp_coordinator_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+
 # report and the pipeline's, read back (PNG headers, SVG as XML, DOT, JSON, Markdown).
 add_executable(cgnp_coordinator_report_tests coordinator/report_test.cc)
 target_link_libraries(cgnp_coordinator_report_tests PRIVATE cgnp_coordinator cgnp_test_support GTest::gtest_main

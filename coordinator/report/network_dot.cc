@@ -96,8 +96,9 @@ std::string Contents(const Node& node, const pb::Node& type) {
   switch (type.type_case()) {
     case pb::Node::kIfStatement: {
       const pb::IfStatement& s = type.if_statement();
+      const std::string target = TargetName(s.target());
       return "IfStatement\n" + s.variable() + (s.comparison() == pb::IfStatement::GREATER ? " > " : " < ") +
-             Number(s.compare());
+             Number(s.compare()) + (target.empty() ? "" : "\ntarget: " + target);
     }
     case pb::Node::kSetWheels: {
       const pb::SetWheels& s = type.set_wheels();

@@ -214,6 +214,20 @@ TEST(ExecutionTest, ASubNetworkRebindsTheTargetOfItsSubtree) {
   EXPECT_EQ(env.targets[0], pb::TARGET_NORTH);  // inherited by the grandchild
 }
 
+TEST(ExecutionTest, AnIfStatementCanReadAnotherTarget) {
+  // Inside a network bound to the ball, one judgement asks about the keeper line, the
+  // next inherits the ball.
+  auto network = NetworkFromText(R"(
+    nodes { connections: [1, 1] if_statement { variable: "AbsTargetAngle" target: TARGET_KEEPER_LINE } }
+    nodes { connections: [1, 1] time_cost: 0.9 if_statement { variable: "AbsTargetAngle" } })");
+  TargetRecordingEnvironment env;
+  ExecutionContext ctx{env, pb::TARGET_BALL, nullptr, 1};
+  network->Execute(ctx);
+  ASSERT_EQ(env.targets.size(), 2u);
+  EXPECT_EQ(env.targets[0], pb::TARGET_KEEPER_LINE);
+  EXPECT_EQ(env.targets[1], pb::TARGET_BALL);
+}
+
 TEST(ExecutionTest, FuzzyLogicMirrorsForTargetsOnTheLeft) {
   const std::string fll = ReadFile(testing::SourcePath("configs/thesis/target_pursuit_default.fll"));
   pb::Network proto;

@@ -83,6 +83,9 @@ TEST(NetworkIoTest, ValidationErrorsNameTheNode) {
   EXPECT_NE(ErrorOf(R"(nodes { connections: [0, 0] if_statement { variable: "Nope" } })")
                 .find("nodes[0].if_statement.variable: unknown variable 'Nope'"),
             std::string::npos);
+  EXPECT_NE(ErrorOf(R"(nodes { connections: [0, 0] if_statement { variable: "TargetAngle" target: 9 } })")
+                .find("nodes[0].if_statement.target: unknown target"),
+            std::string::npos);
   EXPECT_NE(ErrorOf(R"(nodes { connections: 0 })").find("nodes[0]: the node has no type"), std::string::npos);
   EXPECT_NE(ErrorOf(R"(nodes { connections: [0, 0] set_wheels {} })").find("needs 1, not 2"), std::string::npos);
   EXPECT_NE(ErrorOf(R"(nodes { connections: 0 set_wheels { speed_left: nan } })").find("speed_left"),

@@ -16,6 +16,8 @@ std::unique_ptr<Node> IfStatement::Build(const pb::Node& node, const BuildContex
     throw InputError(ctx.Where() + ".if_statement.compare: not a finite number");
   if (!pb::IfStatement::Comparison_IsValid(proto.comparison()))
     throw InputError(ctx.Where() + ".if_statement.comparison: must be LESS or GREATER");
+  if (!pb::Target_IsValid(proto.target()))
+    throw InputError(ctx.Where() + ".if_statement.target: unknown target");
   if (proto.optimize_variable() && !proto.has_compare_alleles())
     throw InputError(ctx.Where() + ".if_statement: optimize_variable needs compare_alleles, "
                      "since the variables' ranges differ");
@@ -31,7 +33,8 @@ IfStatement::IfStatement(const pb::IfStatement& proto, VariableId variable,
       compare_(proto.compare()), compare_alleles_(std::move(compare_alleles)) {}
 
 int IfStatement::Execute(ExecutionContext& ctx) {
-  const double value = ctx.Read(variable_);
+  const pb::Target target = proto_.target() == pb::TARGET_INHERIT ? ctx.target : proto_.target();
+  const double value = ctx.env.Read(variable_, target);
   const bool holds = comparison_ == pb::IfStatement::LESS ? value < compare_ : value > compare_;
   return holds ? 0 : 1;
 }
