@@ -22,13 +22,13 @@ using std::chrono::seconds;
 // reassignment bound, so stuck tasks move quickly.
 std::string WriteConfig(const TempDir& dir, const std::string& name, int seed = 1,
                         const std::string& dispatch = "reassign_bound_s: 1 no_worker_timeout_s: 60",
-                        int generations = 4) {
+                        int generations = 4, int population = 16) {
   const std::string path = dir / (name + ".textproto");
   std::ofstream(path) << "name: \"" << name << "\"\n"
                       << "network: \"" << SourcePath("configs/networks/goal_defending.textproto") << "\"\n"
                       << "scenario: \"" << SourcePath("configs/scenarios/smoke_goal_defending.textproto") << "\"\n"
                       << "seed: " << seed << "\nevaluation_seed: 7\n"
-                      << "ga { population: 16 generations: " << generations << " }\n"
+                      << "ga { population: " << population << " generations: " << generations << " }\n"
                       << "hill_climbing { top_fraction: 0.125 max_rounds: 2 }\n"
                       << "dispatch { " << dispatch << " }\n";
   return path;
@@ -252,6 +252,41 @@ TEST_F(DistributedTrainingTest, NoWorkerHoldsMoreThanItsCapacity) {
   EXPECT_EQ(coordinator.Wait(seconds(5)), 0);
   EXPECT_GT(busy, 0);
   EXPECT_EQ(over, 0);
+}
+
+TEST_F(DistributedTrainingTest, ThirtyTwoWorkersAreAllUsedAndNothingIsCountedTwice) {
+  constexpr int kWorkers = 32;
+  const std::string config = WriteConfig(dir_, "many", 1, "reassign_bound_s: 5 no_worker_timeout_s: 60", 3, 96);
+  Observer observer(Domain());
+  std::vector<Process> workers;
+  for (int i = 0; i < kWorkers; ++i) {
+    const std::string id = "w" + std::to_string(100 + i).substr(1);
+    workers.emplace_back(WorkerCommand(Domain(), {"--worker-id", id}), dir_ / (id + ".log"));
+  }
+  auto alive = [&] {
+    int n = 0;
+    for (const auto& [id, w] : observer.Workers()) n += w.alive;
+    return n;
+  };
+  ASSERT_TRUE(WaitFor([&] { return alive() == kWorkers; }, seconds(60))) << alive() << " workers seen";
+  const std::string out = dir_ / "dds";
+  Process coordinator(TrainCommand(config, out, Domain()), dir_ / "coordinator.log");
+  ASSERT_EQ(coordinator.Wait(seconds(180)), 0) << ReadText(dir_ / "coordinator.log");
+  ExpectSameOutputs(ReadOutputs(out), InProcess(config, dir_, "many"));
+  const nlohmann::json summary = Summary(out);
+  EXPECT_EQ(summary["workers_seen"], kWorkers);
+  EXPECT_EQ(summary["dispatch"]["duplicate_results"], 0);
+  EXPECT_EQ(summary["dispatch"]["reassignments"], 0);
+  const std::uint64_t sent = summary["dispatch"]["tasks_sent"];
+  EXPECT_EQ(sent, summary["evaluations"].get<std::uint64_t>());
+  // Every task was done exactly once, and by the workers' own count every worker did some.
+  auto done = [&] {
+    std::uint64_t sum = 0;
+    for (const auto& [id, w] : observer.Workers()) sum += w.tasks_done;
+    return sum;
+  };
+  EXPECT_TRUE(WaitFor([&] { return done() == sent; }, seconds(30))) << done() << " done, " << sent << " sent";
+  for (const auto& [id, w] : observer.Workers()) EXPECT_GT(w.tasks_done, 0u) << id << " never got a task";
 }
 
 TEST_F(DistributedTrainingTest, AMonitorStartedLateSeesTheRun) {

@@ -130,7 +130,7 @@ void AddServeCommand(CLI::App& app, Command& chosen) {
       ->check(CLI::Range(1, 1024))
       ->capture_default_str();
   cmd->add_option("--capacity", options->capacity,
-                  "Tasks per run it asks coordinators for at once (default 0: 2 x --threads)")
+                  "Tasks per run it asks coordinators for at once (default 0: 32 x --threads)")
       ->check(CLI::Range(0, 100000))
       ->capture_default_str();
   cmd->add_option("--domain", options->domain, "DDS domain id")
