@@ -75,12 +75,12 @@ add_test(NAME cgnp_dispatch_bench_smoke
                  --dds-config ${PROJECT_SOURCE_DIR}/configs/dds/loopback.xml)
 set_tests_properties(cgnp_dispatch_bench_smoke PROPERTIES TIMEOUT 120 LABELS benchmark RUN_SERIAL TRUE)
 
-# Tests of `cgnp-coordinator report`: a tiny stage trained by the real coordinator, then its
 # Unit tests of the coordinator's search (tests/coordinator mirrors coordinator/).
 add_executable(cgnp_coordinator_tests coordinator/genetic_algorithm_test.cc)
 target_link_libraries(cgnp_coordinator_tests PRIVATE cgnp_coordinator GTest::gtest_main)
 gtest_discover_tests(cgnp_coordinator_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
+# Tests of `cgnp-coordinator report`: a tiny stage trained by the real coordinator, then its
 # report and the pipeline's, read back (PNG headers, SVG as XML, DOT, JSON, Markdown).
 add_executable(cgnp_coordinator_report_tests coordinator/report_test.cc)
 target_link_libraries(cgnp_coordinator_report_tests PRIVATE cgnp_coordinator cgnp_test_support GTest::gtest_main
@@ -104,6 +104,18 @@ target_compile_definitions(cgnp_integration_tests PRIVATE
   CGNP_COORDINATOR_BIN="$<TARGET_FILE:cgnp-coordinator>")
 add_dependencies(cgnp_integration_tests cgnp-worker cgnp-coordinator)
 gtest_discover_tests(cgnp_integration_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 240)
+
+# A run across hosts made as network namespaces (scripts/hosts.sh), inside namespaces of
+# the test's own; skipped, and shown as skipped, where namespaces cannot be made.
+add_executable(cgnp_hosts_tests integration/harness.cc integration/hosts_test.cc)
+target_link_libraries(cgnp_hosts_tests PRIVATE GTest::gtest nlohmann_json::nlohmann_json)
+target_compile_definitions(cgnp_hosts_tests PRIVATE
+  CGNP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  CGNP_WORKER_BIN="$<TARGET_FILE:cgnp-worker>"
+  CGNP_COORDINATOR_BIN="$<TARGET_FILE:cgnp-coordinator>")
+add_dependencies(cgnp_hosts_tests cgnp-worker cgnp-coordinator)
+gtest_discover_tests(cgnp_hosts_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 300 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 
 # The whole pipeline (scripts/train.sh) with the tiny presets, over DDS on domain 232.
 add_test(NAME TinyPipeline COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/tiny_pipeline_test.sh

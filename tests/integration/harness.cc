@@ -150,4 +150,34 @@ std::vector<std::string> WorkerCommand(int domain, std::vector<std::string> extr
   return cmd;
 }
 
+std::string WriteConfig(const TempDir& dir, const std::string& name, int seed,
+                        const std::string& dispatch, int generations, int population) {
+  const std::string path = dir / (name + ".textproto");
+  std::ofstream(path) << "name: \"" << name << "\"\n"
+                      << "network: \"" << SourcePath("configs/networks/goal_defending.textproto") << "\"\n"
+                      << "scenario: \"" << SourcePath("configs/scenarios/smoke_goal_defending.textproto") << "\"\n"
+                      << "seed: " << seed << "\nevaluation_seed: 7\n"
+                      << "ga { population: " << population << " generations: " << generations << " }\n"
+                      << "hill_climbing { top_fraction: 0.125 max_rounds: 2 }\n"
+                      << "dispatch { " << dispatch << " }\n";
+  return path;
+}
+
+RunOutputs InProcess(const std::string& config, const TempDir& dir, const std::string& name) {
+  const std::string out = dir / ("in_process_" + name);
+  Process p({CoordinatorBinary(), "train", "--config", config, "--out", out, "--in-process", "--threads", "2"},
+            dir / ("in_process_" + name + ".log"));
+  EXPECT_EQ(p.Wait(std::chrono::seconds(120)), 0);
+  return ReadOutputs(out);
+}
+
+nlohmann::json Summary(const std::string& out) { return nlohmann::json::parse(ReadText(out + "/summary.json")); }
+
+void ExpectSameOutputs(const RunOutputs& a, const RunOutputs& b) {
+  EXPECT_FALSE(a.best.empty());
+  EXPECT_EQ(a.best, b.best);
+  EXPECT_EQ(a.generations, b.generations);
+  EXPECT_EQ(a.summary, b.summary);
+}
+
 }  // namespace cgnp::testing

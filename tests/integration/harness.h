@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 namespace cgnp::testing {
 
 std::string SourcePath(const std::string& relative);
@@ -68,6 +70,23 @@ struct RunOutputs {
   std::string summary;
 };
 RunOutputs ReadOutputs(const std::string& out_dir);
+
+// Writes DIR/NAME.textproto: the smoke run (goal defending on the 30-shot smoke scenario)
+// with the given GA size and dispatch settings (the default: a 1 s reassignment bound, so
+// stuck tasks move quickly). Returns its path.
+std::string WriteConfig(const TempDir& dir, const std::string& name, int seed = 1,
+                        const std::string& dispatch = "reassign_bound_s: 1 no_worker_timeout_s: 60",
+                        int generations = 4, int population = 16);
+
+// The in-process run of a config (into DIR/in_process_NAME): the reference every
+// distributed run must equal.
+RunOutputs InProcess(const std::string& config, const TempDir& dir, const std::string& name);
+
+// Expects two runs' outputs to be equal (and not empty).
+void ExpectSameOutputs(const RunOutputs& a, const RunOutputs& b);
+
+// OUT/summary.json, parsed.
+nlohmann::json Summary(const std::string& out);
 
 // A DDS domain of the running test's own: 100 + the test's index among every test of this
 // binary, so that tests running at once (ctest -j) never share one.
