@@ -3,6 +3,7 @@ add_library(cgnp_coordinator STATIC
   genetic_algorithm.cc
   hill_climbing.cc
   result_cache.cc
+  result_verifier.cc
   training_config.cc
   in_process_evaluator.cc
   trainer.cc

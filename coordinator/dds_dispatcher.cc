@@ -83,8 +83,26 @@ void DdsDispatcher::PublishRunDefinition() {
 
 int DdsDispatcher::workers_alive() const {
   int n = 0;
-  for (const auto& [id, w] : workers_) n += w.alive && w.usable;
+  for (const auto& [id, w] : workers_) n += Eligible(w);
   return n;
+}
+
+void DdsDispatcher::Quarantine(const std::string& worker) {
+  Worker& w = workers_[worker];
+  if (w.quarantined) return;
+  w.quarantined = true;
+  quarantined_.push_back(worker);
+  spdlog::warn("worker {} quarantined: it gets no more tasks and its results are dropped", worker);
+  const std::set<std::uint64_t> held = std::move(w.in_flight);
+  w.in_flight.clear();
+  for (std::uint64_t task_id : held) Requeue(task_id, "worker quarantined");
+}
+
+bool DdsDispatcher::SomeWorkerForPending() const {
+  for (size_t i : pending_)
+    for (const auto& [id, w] : workers_)
+      if (Eligible(w) && MayTake(id, i)) return true;
+  return false;
 }
 
 void DdsDispatcher::ReadStatus() {
@@ -139,7 +157,7 @@ void DdsDispatcher::Accept(const dds::ResultMsg& r, const std::string& worker, s
   }
   const size_t i = found->second;
   TaskState& t = state_[i];
-  if (t.done) {
+  if (t.done || !MayTake(worker, i)) {
     ++duplicates_;
     return;
   }
@@ -167,6 +185,7 @@ void DdsDispatcher::Accept(const dds::ResultMsg& r, const std::string& worker, s
   out.ok = true;
   out.fitness = r.fitness;
   out.seconds = r.seconds;
+  out.worker = worker;
   for (const auto& [name, value] : r.metrics) out.metrics[name] = value;
   ++done;
 }
@@ -175,6 +194,10 @@ void DdsDispatcher::ReadResults(std::vector<TaskResult>& results, size_t& done) 
   for (const dds::ResultBatchMsg& batch : dds::TakeResultBatches(result_reader_.get())) {
     if (batch.run_id != run_id_) {
       foreign_run_ += batch.results.size();
+      continue;
+    }
+    if (const auto w = workers_.find(batch.worker_id); w != workers_.end() && w->second.quarantined) {
+      quarantined_results_ += batch.results.size();
       continue;
     }
     for (const dds::ResultMsg& r : batch.results) Accept(r, batch.worker_id, results, done);
@@ -229,7 +252,7 @@ std::set<std::string> DdsDispatcher::MatchedTaskReaders() const {
 void DdsDispatcher::Dispatch() {
   if (pending_.empty()) return;
   const std::set<std::string> matched = MatchedTaskReaders();
-  auto ready = [&](const Worker& w) { return w.alive && w.usable && matched.count(w.participant) > 0; };
+  auto ready = [&](const Worker& w) { return Eligible(w) && matched.count(w.participant) > 0; };
   const size_t ready_workers = std::count_if(workers_.begin(), workers_.end(), [&](const auto& e) { return ready(e.second); });
   if (ready_workers == 0) return;
   bool sent = true;
@@ -247,7 +270,7 @@ void DdsDispatcher::Dispatch() {
       // Prefer tasks that did not already fail on this worker.
       for (auto it = pending_.begin(); it != pending_.end() && batch.tasks.size() < limit;) {
         const size_t i = *it;
-        if (state_[i].failed_on.count(id) && state_[i].failed_on.size() < workers_.size()) {
+        if (!MayTake(id, i) || (state_[i].failed_on.count(id) && state_[i].failed_on.size() < workers_.size())) {
           ++it;
           continue;
         }
@@ -268,7 +291,7 @@ void DdsDispatcher::Dispatch() {
 }
 
 void DdsDispatcher::WaitForWork(Clock::time_point& waiting_since) {
-  if (workers_alive() > 0 || pending_.empty()) {
+  if (pending_.empty() || SomeWorkerForPending()) {
     waiting_since = Clock::now();
     waiting_said_ = -5;
   } else {
@@ -277,7 +300,7 @@ void DdsDispatcher::WaitForWork(Clock::time_point& waiting_since) {
       throw RunFailure("no matching worker on the domain for " + std::to_string(static_cast<int>(waited)) + " s");
     if (static_cast<int>(waited) >= waiting_said_ + 5) {
       waiting_said_ = static_cast<int>(waited);
-      spdlog::info("waiting for workers: {} tasks queued, no matching worker (giving up after {} s)",
+      spdlog::info("waiting for workers: {} tasks queued, no matching worker that may take them (giving up after {} s)",
                    pending_.size(), settings_.no_worker_timeout_s());
     }
   }
@@ -314,7 +337,8 @@ nlohmann::json DdsDispatcher::Counters() const {
           {"reassignments", reassignments_},    {"duplicate_results", duplicates_},
           {"foreign_run_results", foreign_run_}, {"unknown_task_results", unknown_task_},
           {"malformed_results", malformed_},    {"failed_results", failed_results_},
-          {"ignored_workers", ignored_.size()}};
+          {"ignored_workers", ignored_.size()}, {"quarantined_workers", quarantined_.size()},
+          {"quarantined_results", quarantined_results_}};
 }
 
 }  // namespace cgnp

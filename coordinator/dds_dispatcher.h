@@ -35,7 +35,9 @@ namespace cgnp {
 //     dropped and counted;
 //   - an error result counts as a failure of that task; it is retried on another worker
 //     when there is one; a task failing max_task_failures times stops the run (RunFailure);
-//   - with no matching worker, it waits and says so, and gives up after no_worker_timeout_s.
+//   - with no matching worker, it waits and says so, and gives up after no_worker_timeout_s;
+//   - a task never goes to a worker in its `avoid` set, nor to a quarantined worker, and
+//     results from those are dropped (verification, coordinator/result_verifier.h).
 class DdsDispatcher : public Evaluator {
  public:
   DdsDispatcher(dds_entity_t participant, const pb::RunDefinition& definition,
@@ -46,6 +48,8 @@ class DdsDispatcher : public Evaluator {
   nlohmann::json Counters() const override;
   int workers_seen() const override { return static_cast<int>(seen_.size()); }
   int workers_alive() const override;
+  std::vector<std::string> quarantined() const override { return quarantined_; }
+  void Quarantine(const std::string& worker) override;
 
   const std::string& run_id() const { return run_id_; }
 
@@ -54,6 +58,7 @@ class DdsDispatcher : public Evaluator {
     dds::WorkerStatusMsg status;
     bool alive = false;
     bool usable = false;            // matching fingerprint and protocol
+    bool quarantined = false;       // caught giving wrong results
     std::string participant;        // its participant's GUID, to see its task reader matched
     std::set<std::uint64_t> in_flight;   // ids of tasks it holds, of this call or earlier ones
   };
@@ -77,6 +82,10 @@ class DdsDispatcher : public Evaluator {
   // before that would be lost (the topic is volatile).
   std::set<std::string> MatchedTaskReaders() const;
   void WaitForWork(Clock::time_point& waiting_since);
+  // Whether `w` may be given tasks at all (alive, matching, not quarantined), and task `i`.
+  static bool Eligible(const Worker& w) { return w.alive && w.usable && !w.quarantined; }
+  bool MayTake(const std::string& worker, size_t i) const { return (*tasks_)[i].avoid.count(worker) == 0; }
+  bool SomeWorkerForPending() const;
   double Deadline() const;
   // How many tasks `w` may hold: its advertised capacity, but no more than about 20 ms of
   // work per thread once evaluation times are known (at least 2 per thread), so that a
@@ -96,6 +105,7 @@ class DdsDispatcher : public Evaluator {
   std::map<std::string, Worker> workers_;
   std::set<std::string> seen_;       // workers that were given work
   std::set<std::string> ignored_;    // logged once
+  std::vector<std::string> quarantined_;
 
   // The current EvaluateAll call.
   const std::vector<EvaluationTask>* tasks_ = nullptr;
@@ -108,7 +118,7 @@ class DdsDispatcher : public Evaluator {
 
   // Dispatch counters (summary.json "dispatch").
   std::uint64_t tasks_sent_ = 0, batches_sent_ = 0, reassignments_ = 0, duplicates_ = 0, foreign_run_ = 0,
-                unknown_task_ = 0, malformed_ = 0, failed_results_ = 0;
+                unknown_task_ = 0, malformed_ = 0, failed_results_ = 0, quarantined_results_ = 0;
 };
 
 }  // namespace cgnp

@@ -16,6 +16,10 @@ DdsTraining::DdsTraining(const TrainingPlan& plan, const TrainOptions& options, 
   progress_writer_ = dds::CreateWriter(participant_.get(), progress_topic_.get(), dds::TopicKind::kProgress);
   dispatcher_ = std::make_unique<DdsDispatcher>(participant_.get(), plan.definition, plan.config.dispatch(), interrupted);
   spdlog::info("DDS domain {}; tasks go to every matching worker on it", options.domain);
+  if (const double fraction = plan.config.dispatch().verify_fraction(); fraction > 0) {
+    verifier_ = std::make_unique<ResultVerifier>(*dispatcher_, fraction);
+    spdlog::info("verifying {:.3g} of the tasks on a second worker", fraction);
+  }
   if (options.local_workers > 0) {
     const std::string binary = options.worker_binary.empty() ? LocalWorkers::DefaultBinary() : options.worker_binary;
     local_workers_ = std::make_unique<LocalWorkers>(binary, options.local_workers, options.domain, options.dds_config);
@@ -29,6 +33,7 @@ DdsTraining::DdsTraining(const TrainingPlan& plan, const TrainOptions& options, 
 
 DdsTraining::~DdsTraining() {
   local_workers_.reset();   // stop them before the run is withdrawn
+  verifier_.reset();
   dispatcher_.reset();
 }
 

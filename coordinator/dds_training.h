@@ -7,6 +7,7 @@
 #include "dds/entity.h"
 #include "dds_dispatcher.h"
 #include "local_workers.h"
+#include "result_verifier.h"
 #include "progress.h"
 #include "train_command.h"
 #include "training_config.h"
@@ -23,7 +24,8 @@ class DdsTraining : public ProgressSink {
               ProgressSink* console);
   ~DdsTraining() override;
 
-  Evaluator& evaluator() { return *dispatcher_; }
+  // The dispatcher, behind a ResultVerifier when dispatch.verify_fraction > 0.
+  Evaluator& evaluator() { return verifier_ ? static_cast<Evaluator&>(*verifier_) : *dispatcher_; }
   void Report(const ProgressReport& report) override;
 
  private:
@@ -32,6 +34,7 @@ class DdsTraining : public ProgressSink {
   dds::Entity participant_;
   dds::Entity progress_topic_, progress_writer_;
   std::unique_ptr<DdsDispatcher> dispatcher_;
+  std::unique_ptr<ResultVerifier> verifier_;
   std::unique_ptr<LocalWorkers> local_workers_;
 };
 

@@ -2,6 +2,7 @@
 #define CGNP_COORDINATOR_EVALUATOR_H_
 
 #include <cstdint>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -16,6 +17,7 @@ namespace cgnp {
 struct EvaluationTask {
   std::uint64_t task_id;   // unique within the run
   Genome genome;
+  std::set<std::string> avoid = {};   // workers that must not evaluate it (verification)
 };
 
 // The run cannot go on: a task failed too often, or no worker came. Exit status 3.
@@ -44,6 +46,11 @@ class Evaluator {
   // Workers that took part so far.
   virtual int workers_seen() const { return 0; }
   virtual int workers_alive() const { return 0; }
+
+  // Workers caught giving wrong results, in the order they were caught; Quarantine adds
+  // one: it gets no more tasks and its results are dropped from then on.
+  virtual std::vector<std::string> quarantined() const { return {}; }
+  virtual void Quarantine(const std::string& /*worker*/) {}
 };
 
 }  // namespace cgnp

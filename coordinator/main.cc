@@ -28,6 +28,10 @@ int main(int argc, char** argv) {
   cmd->add_option("--domain", train.domain, "DDS domain id (default 0)")->check(CLI::Range(0, 232));
   cmd->add_option("--dds-config", train.dds_config, "Cyclone DDS config (default: configs/dds/loopback.xml)");
   cmd->add_option("--worker-binary", train.worker_binary, "cgnp-worker for --local-workers (default: beside this binary)");
+  cmd->add_option("--verify-fraction", train.verify_fraction,
+                  "Share of tasks evaluated again on a second worker, 0..1; a worker caught giving a wrong "
+                  "result is quarantined and the run ends as if it had never taken part (default: the "
+                  "config's dispatch.verify_fraction, 0)");
 
   cgnp::MonitorOptions monitor;
   CLI::App* mon = app.add_subcommand("monitor", "List the runs on a DDS domain and follow them");

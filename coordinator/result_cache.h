@@ -17,11 +17,16 @@ class ResultCache {
   struct Entry {
     double fitness = 0;
     std::map<std::string, double> metrics;
+    std::string worker;   // who computed it ("" in-process)
   };
 
   const Entry* Find(const Genome& genome) const;
   void Put(const Genome& genome, Entry entry) { entries_[genome] = std::move(entry); }
   size_t size() const { return entries_.size(); }
+  // Moves every entry of `other` in (replacing its own for the same genomes).
+  void Absorb(ResultCache&& other);
+  // The genomes whose results came from `worker`.
+  std::vector<Genome> From(const std::string& worker) const;
 
   // For checkpoints, in genome order (so the bytes do not depend on insertion order).
   void SaveTo(google::protobuf::RepeatedPtrField<pb::CachedResult>* out) const;

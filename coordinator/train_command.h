@@ -20,6 +20,7 @@ struct TrainOptions {
   int domain = 0;
   std::string dds_config;
   std::string worker_binary;   // for --local-workers; default: cgnp-worker beside this binary
+  std::optional<double> verify_fraction;   // overrides dispatch.verify_fraction
 };
 
 // `cgnp-coordinator train`: exit status 0 when the run finished, 2 for bad input, 3 when

@@ -5,6 +5,8 @@
 #include <numeric>
 
 #include "cgnp/network_io.h"
+#include <spdlog/spdlog.h>
+
 #include "hill_climbing.h"
 #include "util/input_error.h"
 #include "util/json_text.h"
@@ -15,6 +17,12 @@ namespace {
 
 // The GA's random stream of the run's seed.
 constexpr std::uint64_t kGaStream = 0;
+
+// Thrown when results the run used turn out wrong: Run starts over (StartReplay).
+class ReplayNeeded : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 std::string Format17(double v) {
   char buffer[32];
@@ -54,13 +62,23 @@ Trainer::Trainer(const TrainingPlan& plan, Evaluator& evaluator, std::string out
 
 std::vector<double> Trainer::EvaluateGenomes(const std::vector<Genome>& genomes) {
   // Each distinct genome not seen before becomes one task, in order of first appearance.
+  // After a replay, results kept in store_ count as evaluations, as they did the first time.
   std::vector<EvaluationTask> tasks;
   std::map<Genome, size_t> pending;
-  for (const Genome& g : genomes)
-    if (!cache_.Find(g) && pending.emplace(g, tasks.size()).second) tasks.push_back({next_task_id_++, g});
+  for (const Genome& g : genomes) {
+    if (cache_.Find(g)) continue;
+    if (const ResultCache::Entry* kept = store_.Find(g)) {
+      cache_.Put(g, *kept);
+      ++evaluations_;
+    } else if (pending.emplace(g, tasks.size()).second) {
+      tasks.push_back({next_task_id_++, g});
+    }
+  }
   const std::vector<TaskResult> results = evaluator_.EvaluateAll(tasks);
-  for (size_t i = 0; i < tasks.size(); ++i) cache_.Put(tasks[i].genome, {results[i].fitness, results[i].metrics});
+  for (size_t i = 0; i < tasks.size(); ++i)
+    cache_.Put(tasks[i].genome, {results[i].fitness, results[i].metrics, results[i].worker});
   evaluations_ += tasks.size();
+  RedoQuarantinedResults();
   std::vector<double> fitness;
   for (const Genome& g : genomes) fitness.push_back(cache_.Find(g)->fitness);
   return fitness;
@@ -170,11 +188,57 @@ Individual Trainer::Best() const {
   return best;
 }
 
+void Trainer::RedoQuarantinedResults() {
+  bool wrong = false;
+  std::string who;
+  for (const std::string& worker : evaluator_.quarantined()) {
+    if (!redone_.insert(worker).second) continue;
+    std::vector<EvaluationTask> tasks;
+    for (const ResultCache* results : {&cache_, &store_})
+      for (const Genome& g : results->From(worker)) tasks.push_back({next_task_id_++, g, {worker}});
+    spdlog::warn("evaluating again the {} results worker {} gave", tasks.size(), worker);
+    const std::vector<TaskResult> again = evaluator_.EvaluateAll(tasks);
+    for (size_t i = 0; i < tasks.size(); ++i) {
+      ResultCache& holder = cache_.Find(tasks[i].genome) ? cache_ : store_;
+      const ResultCache::Entry* old = holder.Find(tasks[i].genome);
+      if (old->fitness != again[i].fitness || old->metrics != again[i].metrics) {
+        wrong = true;
+        who = worker;
+      }
+      holder.Put(tasks[i].genome, {again[i].fitness, again[i].metrics, again[i].worker});
+    }
+  }
+  if (wrong) throw ReplayNeeded("results of worker " + who + " were wrong");
+}
+
+void Trainer::StartReplay(const std::string& why) {
+  ++replays_;
+  spdlog::warn("{}: replaying the run from its first generation, keeping every correct result", why);
+  store_.Absorb(std::move(cache_));
+  cache_ = ResultCache();
+  random_ = Random(Random::Derive(plan_.config.seed(), kGaStream));
+  generation_ = -1;
+  population_.clear();
+  hc_round_ = 0;
+  climbers_.clear();
+  hc_local_max_ = false;
+  evaluations_ = 0;
+  ga_best_ = 0;
+  rows_.clear();
+}
+
 TrainingOutcome Trainer::Run(bool resume) {
   started_ = std::chrono::steady_clock::now();
   if (resume) LoadCheckpoint();
-  RunGa();
-  RunHillClimbing();
+  for (;;) {
+    try {
+      RunGa();
+      RunHillClimbing();
+      break;
+    } catch (const ReplayNeeded& replay) {
+      StartReplay(replay.what());
+    }
+  }
   TrainingOutcome outcome;
   outcome.best_fitness = Best().fitness;
   outcome.ga_best_fitness = ga_best_;
@@ -201,6 +265,7 @@ void Trainer::SaveCheckpoint(const std::string& phase) {
   c.set_evaluations(evaluations_);
   c.set_ga_best_fitness(ga_best_);
   c.set_next_task_id(next_task_id_);
+  for (const std::string& worker : redone_) c.add_quarantined_workers(worker);
   WriteFileAtomically(out_dir_ + "/checkpoint.pb", c.SerializeAsString());
 }
 
@@ -223,6 +288,10 @@ void Trainer::LoadCheckpoint() {
   evaluations_ = c.evaluations();
   ga_best_ = c.ga_best_fitness();
   next_task_id_ = c.next_task_id();
+  for (const std::string& worker : c.quarantined_workers()) {
+    evaluator_.Quarantine(worker);
+    redone_.insert(worker);
+  }
 }
 
 void Trainer::WriteOutputs(const TrainingOutcome& outcome) {
@@ -251,6 +320,7 @@ void Trainer::WriteOutputs(const TrainingOutcome& outcome) {
   };
   if (plan_.config.ga().seed_with_template())
     if (const ResultCache::Entry* e = cache_.Find(Encode(*template_))) summary["template_fitness"] = e->fitness;
+  summary["dispatch"]["replays"] = replays_;
   WriteFileAtomically(out_dir_ + "/summary.json", JsonText(summary));
 }
 

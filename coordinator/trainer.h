@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,11 @@ struct TrainingOutcome {
 // Everything but the timings depends only on the plan: results are placed by task, never by
 // arrival, and every random draw comes from the plan's seed; resuming from a checkpoint ends
 // bit-identical to a run never interrupted.
+//
+// When the evaluator quarantines a worker (ResultVerifier), every cached result of that
+// worker is evaluated again elsewhere; if any was wrong, the run starts over from its first
+// generation with every correct result kept (so it costs nothing until the first
+// generation that used a wrong one) and ends as if that worker had never taken part.
 class Trainer {
  public:
   Trainer(const TrainingPlan& plan, Evaluator& evaluator, std::string out_dir, ProgressSink* progress);
@@ -57,6 +63,11 @@ class Trainer {
   void SaveCheckpoint(const std::string& phase);
   void LoadCheckpoint();
   void WriteOutputs(const TrainingOutcome& outcome);
+  // Evaluates again the results of workers quarantined since the last call; throws
+  // ReplayNeeded when one of them was wrong.
+  void RedoQuarantinedResults();
+  // Back to before the first generation, keeping every result (now all correct) in store_.
+  void StartReplay(const std::string& why);
   Individual Best() const;
 
   TrainingPlan plan_;
@@ -68,6 +79,9 @@ class Trainer {
   GeneticAlgorithm ga_;
   Random random_;
   ResultCache cache_;
+  ResultCache store_;                 // results kept through a replay, used as they are asked for
+  std::set<std::string> redone_;      // quarantined workers whose results were evaluated again
+  int replays_ = 0;
 
   // The run's state, all of it in the checkpoint.
   int generation_ = -1;               // GA generations done; -1: none evaluated yet

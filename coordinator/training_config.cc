@@ -49,6 +49,7 @@ void ResolveDispatch(pb::DispatchSettings& d, const std::string& file) {
   Require(d.max_task_failures() >= 1, file, "dispatch.max_task_failures", "must be >= 1");
   Require(d.no_worker_timeout_s() > 0, file, "dispatch.no_worker_timeout_s", "must be > 0");
   Require(d.batch_size() >= 1 && d.batch_size() <= 4096, file, "dispatch.batch_size", "must be 1..4096");
+  Require(d.verify_fraction() >= 0 && d.verify_fraction() <= 1, file, "dispatch.verify_fraction", "must be in [0, 1]");
 }
 
 const pb::Preset* FindPreset(const pb::TrainingConfig& config, const std::string& name) {

@@ -255,6 +255,30 @@ TEST_F(DistributedTrainingTest, ThirtyTwoWorkersAreAllUsedAndNothingIsCountedTwi
   for (const auto& [id, w] : observer.Workers()) EXPECT_GT(w.tasks_done, 0u) << id << " never got a task";
 }
 
+TEST_F(DistributedTrainingTest, ALyingWorkerIsCaughtAndTheRunEndsAsIfItHadNeverBeenThere) {
+  const std::string config = WriteConfig(dir_, "verified");
+  Process honest1(WorkerCommand(Domain(), {"--worker-id", "honest1"}), dir_ / "honest1.log");
+  Process honest2(WorkerCommand(Domain(), {"--worker-id", "honest2"}), dir_ / "honest2.log");
+  Process liar(WorkerCommand(Domain(), {"--worker-id", "liar", "--test-wrong-fitness"}), dir_ / "liar.log");
+  const std::string out = dir_ / "dds", log = dir_ / "coordinator.log";
+  Process coordinator(TrainCommand(config, out, Domain(), {"--verify-fraction", "0.25"}), log);
+  ASSERT_EQ(coordinator.Wait(seconds(120)), 0) << ReadText(log);
+  ExpectSameOutputs(ReadOutputs(out), InProcess(config, dir_, "verified"));
+  const nlohmann::json dispatch = Summary(out)["dispatch"];
+  EXPECT_EQ(dispatch["quarantined_workers"], 1);
+  EXPECT_GE(dispatch["disagreements"], 1);
+  EXPECT_GT(dispatch["verified_tasks"], 0);
+  EXPECT_TRUE(FileContains(log, "worker liar quarantined"));
+  EXPECT_FALSE(FileContains(log, "worker honest1 quarantined") || FileContains(log, "worker honest2 quarantined"));
+}
+
+TEST_F(DistributedTrainingTest, AVerifyFractionOutsideZeroToOneIsRefused) {
+  Process coordinator(TrainCommand(WriteConfig(dir_, "bad"), dir_ / "out", Domain(), {"--verify-fraction", "1.5"}),
+                      dir_ / "coordinator.log");
+  EXPECT_EQ(coordinator.Wait(seconds(30)), 2);
+  EXPECT_TRUE(FileContains(dir_ / "coordinator.log", "--verify-fraction"));
+}
+
 TEST_F(DistributedTrainingTest, AMonitorStartedLateSeesTheRun) {
   // Long enough (60 generations) that it is still running when the monitor looks.
   const std::string config = WriteConfig(dir_, "watched", 1, "reassign_bound_s: 1", 60);

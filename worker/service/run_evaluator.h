@@ -20,6 +20,7 @@ struct TaskResult {
   std::string error;
   std::map<std::string, double> metrics;
   double seconds = 0;   // wall time taken: for deadlines only, never part of a result
+  std::string worker;   // who computed it, as the coordinator saw it ("" in-process)
 };
 
 // Evaluates genomes of one run: decodes each against the run's template and evaluates it in

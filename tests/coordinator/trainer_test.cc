@@ -1,0 +1,121 @@
+// The trainer (coordinator/trainer.h) when a worker turns out to have lied: its results are
+// evaluated again and, if any was wrong, the run replays and ends exactly as a run the liar
+// never took part in. The evaluations are real (in-process, the smoke scenario); only who
+// computed each result, and when the liar is caught, are scripted here, standing in for
+// the ResultVerifier over DDS (tested with real workers in tests/integration).
+#include "trainer.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "in_process_evaluator.h"
+#include "training_config.h"
+#include "command_runner.h"
+#include "util/text_file.h"
+
+namespace cgnp {
+namespace {
+
+using testing::Source;
+using testing::TempDir;
+
+std::string In(const TempDir& dir, const std::string& name) { return (dir.path() / name).string(); }
+
+// Odd task ids go to "liar" until it is caught after `caught_after` calls; a lying liar adds
+// 1 to every fitness it reports.
+class ScriptedWorkers : public Evaluator {
+ public:
+  ScriptedWorkers(const pb::RunDefinition& definition, int caught_after, bool lies)
+      : inner_(definition, 2, 3, nullptr), caught_after_(caught_after), lies_(lies) {}
+
+  std::vector<TaskResult> EvaluateAll(const std::vector<EvaluationTask>& tasks) override {
+    std::vector<TaskResult> results = inner_.EvaluateAll(tasks);
+    for (size_t i = 0; i < tasks.size(); ++i) {
+      const bool by_liar = !caught_ && tasks[i].task_id % 2 == 1 && !tasks[i].avoid.count("liar");
+      results[i].worker = by_liar ? "liar" : "honest";
+      if (by_liar && lies_) results[i].fitness += 1;
+    }
+    if (++calls_ == caught_after_) caught_ = true;
+    return results;
+  }
+  std::vector<std::string> quarantined() const override {
+    return caught_ ? std::vector<std::string>{"liar"} : std::vector<std::string>{};
+  }
+
+ private:
+  InProcessEvaluator inner_;
+  int caught_after_;
+  bool lies_;
+  int calls_ = 0;
+  bool caught_ = false;
+};
+
+struct Outputs {
+  std::string best, generations;
+  nlohmann::json summary;
+};
+
+Outputs Train(const TempDir& dir, const std::string& name, Evaluator* evaluator) {
+  const TrainingPlan plan = LoadTrainingPlan(In(dir, "smoke.textproto"), "", std::nullopt);
+  InProcessEvaluator honest(plan.definition, 2, 3, nullptr);
+  const std::string out = In(dir, name);
+  std::filesystem::create_directories(out);
+  Trainer(plan, evaluator ? *evaluator : honest, out, nullptr).Run(false);
+  Outputs o{ReadFile(out + "/best.textproto"), "", nlohmann::json::parse(ReadFile(out + "/summary.json"))};
+  std::ifstream csv(out + "/generations.csv");
+  for (std::string line; std::getline(csv, line);) o.generations += line.substr(0, line.rfind(',')) + "\n";
+  return o;
+}
+
+class TrainerTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::ofstream(In(dir_, "smoke.textproto"))
+        << "name: \"smoke\"\n"
+        << "network: \"" << Source("configs/networks/goal_defending.textproto") << "\"\n"
+        << "scenario: \"" << Source("configs/scenarios/smoke_goal_defending.textproto") << "\"\n"
+        << "seed: 5 evaluation_seed: 7\n"
+        << "ga { population: 12 generations: 4 }\n"
+        << "hill_climbing { top_fraction: 0.1 max_rounds: 2 }\n";
+    clean_ = Train(dir_, "clean", nullptr);
+  }
+  pb::RunDefinition Definition() const { return LoadTrainingPlan(In(dir_, "smoke.textproto"), "", std::nullopt).definition; }
+
+  void ExpectLikeTheCleanRun(const Outputs& o) const {
+    EXPECT_EQ(o.best, clean_.best);
+    EXPECT_EQ(o.generations, clean_.generations);
+    for (const char* key : {"best_fitness", "ga_best_fitness", "hc_best_fitness", "evaluations", "hc_rounds", "best_metrics"})
+      EXPECT_EQ(o.summary[key], clean_.summary[key]) << key;
+  }
+
+  TempDir dir_;
+  Outputs clean_;
+};
+
+TEST_F(TrainerTest, WrongResultsFoundLateAreReplayedAway) {
+  ScriptedWorkers workers(Definition(), /*caught_after=*/3, /*lies=*/true);
+  const Outputs o = Train(dir_, "lied_to", &workers);
+  ExpectLikeTheCleanRun(o);
+  EXPECT_EQ(o.summary["dispatch"]["replays"], 1);
+}
+
+TEST_F(TrainerTest, RightResultsOfAQuarantinedWorkerNeedNoReplay) {
+  ScriptedWorkers workers(Definition(), /*caught_after=*/3, /*lies=*/false);
+  const Outputs o = Train(dir_, "not_lied_to", &workers);
+  ExpectLikeTheCleanRun(o);
+  EXPECT_EQ(o.summary["dispatch"]["replays"], 0);
+}
+
+TEST_F(TrainerTest, WithoutTheReplayTheLiesWouldShow) {
+  // The liar is never caught: the run differs, so the two tests above can fail.
+  ScriptedWorkers workers(Definition(), /*caught_after=*/-1, /*lies=*/true);
+  const Outputs o = Train(dir_, "fooled", &workers);
+  EXPECT_NE(o.generations, clean_.generations);
+}
+
+}  // namespace
+}  // namespace cgnp
