@@ -97,6 +97,7 @@ add_executable(cgnp_integration_tests
   integration/harness.cc
   integration/distributed_training_test.cc
   integration/malformed_samples_test.cc
+  integration/security_test.cc
 )
 target_link_libraries(cgnp_integration_tests PRIVATE cgnp_dds cgnp GTest::gtest_main)
 target_compile_definitions(cgnp_integration_tests PRIVATE

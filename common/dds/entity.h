@@ -42,6 +42,9 @@ class Entity {
 // Returns `rc` when it is a handle or success; throws std::runtime_error naming `what` and
 // Cyclone's reason otherwise.
 inline dds_entity_t Check(dds_entity_t rc, const char* what) {
+  if (rc == DDS_RETCODE_NOT_ALLOWED_BY_SECURITY)
+    throw std::runtime_error(std::string(what) + ": " + dds_strretcode(rc) +
+                             " (this participant's DDS Security permissions do not allow it)");
   if (rc < 0) throw std::runtime_error(std::string(what) + ": " + dds_strretcode(rc));
   return rc;
 }
