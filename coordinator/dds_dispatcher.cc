@@ -161,6 +161,10 @@ void DdsDispatcher::Accept(const dds::ResultMsg& r, const std::string& worker, s
     ++duplicates_;
     return;
   }
+  if (!t.sent_to.count(worker)) {
+    ++unsolicited_;
+    return;
+  }
   slowest_evaluation_s_ = std::max(slowest_evaluation_s_, r.seconds);
   mean_evaluation_s_ = mean_evaluation_s_ == 0 ? r.seconds : 0.95 * mean_evaluation_s_ + 0.05 * r.seconds;
   if (!r.ok) {
@@ -190,6 +194,16 @@ void DdsDispatcher::Accept(const dds::ResultMsg& r, const std::string& worker, s
   ++done;
 }
 
+bool DdsDispatcher::FromItsParticipant(const dds::ResultBatchMsg& batch) {
+  const auto w = workers_.find(batch.worker_id);
+  if (w == workers_.end() || w->second.participant.empty()) return true;
+  auto known = participant_of_.find(batch.publication_handle);
+  if (known == participant_of_.end() || known->second.empty())
+    known = participant_of_.insert_or_assign(batch.publication_handle,
+                                             ParticipantOf(result_reader_.get(), batch.publication_handle)).first;
+  return known->second == w->second.participant;
+}
+
 void DdsDispatcher::ReadResults(std::vector<TaskResult>& results, size_t& done) {
   for (const dds::ResultBatchMsg& batch : dds::TakeResultBatches(result_reader_.get())) {
     if (batch.run_id != run_id_) {
@@ -198,6 +212,10 @@ void DdsDispatcher::ReadResults(std::vector<TaskResult>& results, size_t& done) 
     }
     if (const auto w = workers_.find(batch.worker_id); w != workers_.end() && w->second.quarantined) {
       quarantined_results_ += batch.results.size();
+      continue;
+    }
+    if (!FromItsParticipant(batch)) {
+      impostor_ += batch.results.size();
       continue;
     }
     for (const dds::ResultMsg& r : batch.results) Accept(r, batch.worker_id, results, done);
@@ -276,6 +294,7 @@ void DdsDispatcher::Dispatch() {
         }
         batch.tasks.push_back(dds::TaskMsg{(*tasks_)[i].task_id, (*tasks_)[i].genome});
         state_[i].worker = id;
+        state_[i].sent_to.insert(id);
         state_[i].assigned = Clock::now();
         w.in_flight.insert((*tasks_)[i].task_id);
         it = pending_.erase(it);
@@ -338,7 +357,8 @@ nlohmann::json DdsDispatcher::Counters() const {
           {"foreign_run_results", foreign_run_}, {"unknown_task_results", unknown_task_},
           {"malformed_results", malformed_},    {"failed_results", failed_results_},
           {"ignored_workers", ignored_.size()}, {"quarantined_workers", quarantined_.size()},
-          {"quarantined_results", quarantined_results_}};
+          {"quarantined_results", quarantined_results_}, {"unsolicited_results", unsolicited_},
+          {"impostor_results", impostor_}};
 }
 
 }  // namespace cgnp

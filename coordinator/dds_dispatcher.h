@@ -31,8 +31,9 @@ namespace cgnp {
 //     given to others; the first result for a task wins, later copies are dropped and
 //     counted (determinism makes any copy as good as another);
 //   - results are matched by run and task id; results of other runs, of tasks never issued
-//     or of earlier calls, and malformed ones (ok with a fitness that is not finite) are
-//     dropped and counted;
+//     or of earlier calls, malformed ones (ok with a fitness that is not finite), results
+//     from a worker the task was never sent to, and results claiming a worker id that
+//     another participant advertised (impostors) are dropped and counted;
 //   - an error result counts as a failure of that task; it is retried on another worker
 //     when there is one; a task failing max_task_failures times stops the run (RunFailure);
 //   - with no matching worker, it waits and says so, and gives up after no_worker_timeout_s;
@@ -68,6 +69,7 @@ class DdsDispatcher : public Evaluator {
     std::chrono::steady_clock::time_point assigned;
     int failures = 0;
     std::set<std::string> failed_on;
+    std::set<std::string> sent_to;  // every worker it was given to
   };
   using Clock = std::chrono::steady_clock;
 
@@ -76,6 +78,9 @@ class DdsDispatcher : public Evaluator {
   void ReadResults(std::vector<TaskResult>& results, size_t& done);
   void Accept(const dds::ResultMsg& r, const std::string& worker, std::vector<TaskResult>& results, size_t& done);
   void Requeue(std::uint64_t task_id, const char* why);
+  // Whether `batch` was written by the participant that advertised its worker id (or by
+  // anyone, for ids never advertised: their results are then judged task by task).
+  bool FromItsParticipant(const dds::ResultBatchMsg& batch);
   void CheckDeadlines();
   void Dispatch();
   // Participants whose task readers our task writer has matched: tasks written to a worker
@@ -106,6 +111,7 @@ class DdsDispatcher : public Evaluator {
   std::set<std::string> seen_;       // workers that were given work
   std::set<std::string> ignored_;    // logged once
   std::vector<std::string> quarantined_;
+  std::map<dds_instance_handle_t, std::string> participant_of_;   // result writers seen
 
   // The current EvaluateAll call.
   const std::vector<EvaluationTask>* tasks_ = nullptr;
@@ -118,7 +124,8 @@ class DdsDispatcher : public Evaluator {
 
   // Dispatch counters (summary.json "dispatch").
   std::uint64_t tasks_sent_ = 0, batches_sent_ = 0, reassignments_ = 0, duplicates_ = 0, foreign_run_ = 0,
-                unknown_task_ = 0, malformed_ = 0, failed_results_ = 0, quarantined_results_ = 0;
+                unknown_task_ = 0, malformed_ = 0, failed_results_ = 0, quarantined_results_ = 0,
+                unsolicited_ = 0, impostor_ = 0;
 };
 
 }  // namespace cgnp

@@ -38,12 +38,13 @@ if [ ! -f "$dir/ca.pem" ]; then
     -subj "/O=CGNP trainer/CN=CGNP CA $(basename "$dir")"
 fi
 
-topics() { local t; for t in "$@"; do printf '            <topic>%s</topic>\n' "$t"; done; }
+# Topic patterns such as cgnp_* are words here, never file names: no globbing.
+topics() { local t; set -f; for t in $1; do printf '            <topic>%s</topic>\n' "$t"; done; set +f; }
 rule() {  # rule "publish topics" "subscribe topics"
   local publish=$1 subscribe=$2
   printf '      <allow_rule>\n        <domains><id_range><min>0</min><max>230</max></id_range></domains>\n'
-  [ -z "$publish" ] || printf '        <publish>\n          <topics>\n%s\n          </topics>\n          <partitions><partition>*</partition></partitions>\n        </publish>\n' "$(topics $publish)"
-  [ -z "$subscribe" ] || printf '        <subscribe>\n          <topics>\n%s\n          </topics>\n          <partitions><partition>*</partition></partitions>\n        </subscribe>\n' "$(topics $subscribe)"
+  [ -z "$publish" ] || printf '        <publish>\n          <topics>\n%s\n          </topics>\n          <partitions><partition>*</partition></partitions>\n        </publish>\n' "$(topics "$publish")"
+  [ -z "$subscribe" ] || printf '        <subscribe>\n          <topics>\n%s\n          </topics>\n          <partitions><partition>*</partition></partitions>\n        </subscribe>\n' "$(topics "$subscribe")"
   printf '      </allow_rule>\n'
 }
 grant() {  # grant NAME

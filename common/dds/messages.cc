@@ -160,7 +160,7 @@ std::vector<ResultBatchMsg> TakeResultBatches(dds_entity_t reader) {
   return Drain<cgnp_ResultBatch, ResultBatchMsg>(
       reader, true, [](const cgnp_ResultBatch& s, const dds_sample_info_t& info, auto& out) {
         if (!info.valid_data) return;
-        ResultBatchMsg m{s.run_id, s.worker_id, {}};
+        ResultBatchMsg m{s.run_id, s.worker_id, {}, info.publication_handle};
         for (uint32_t i = 0; i < s.results._length; ++i) {
           const cgnp_Result& r = s.results._buffer[i];
           ResultMsg result{r.task_id, r.ok, r.fitness, r.error ? r.error : "", r.seconds, {}};

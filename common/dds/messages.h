@@ -49,6 +49,7 @@ struct ResultBatchMsg {
   std::string run_id;
   std::string worker_id;
   std::vector<ResultMsg> results;
+  dds_instance_handle_t publication_handle = 0;   // of the writer that sent it (sample info)
 };
 
 struct WorkerStatusMsg {

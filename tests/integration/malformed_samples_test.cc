@@ -1,7 +1,8 @@
 // A rogue participant on the run's domain sends malformed samples while a run goes on: a
 // result for a task never issued, a result with a fitness that is not a number, results for
-// a run that does not exist, and tasks of the run with a genome of the wrong length. They
-// are rejected and counted, and the run ends exactly as in-process.
+// a run that does not exist, results claiming to come from the honest worker, and tasks of
+// the run with a genome of the wrong length. They are rejected and counted, and the run
+// ends exactly as in-process.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -48,6 +49,8 @@ TEST(MalformedSamplesTest, AreRejectedAndCountedWhileTheRunFinishesCorrectly) {
   dds::ResultMsg not_a_number{3, true, std::nan(""), "", 0.01, {}};
   dds::Write(result_writer.get(), dds::ResultBatchMsg{run.run_id, "rogue", {never_issued, not_a_number}});
   dds::Write(result_writer.get(), dds::ResultBatchMsg{"no-such-run", "rogue", {never_issued}});
+  dds::ResultMsg forged{1, true, 1e9, "", 0.01, {}};
+  dds::Write(result_writer.get(), dds::ResultBatchMsg{run.run_id, "honest", {forged}});
   dds::Write(task_writer.get(), dds::TaskBatchMsg{"honest", run.run_id, run.content_hash, {{888888888, {1.0, 2.0}}}});
 
   ASSERT_EQ(coordinator.Wait(seconds(120)), 0) << ReadText(dir / "coordinator.log");
@@ -55,6 +58,7 @@ TEST(MalformedSamplesTest, AreRejectedAndCountedWhileTheRunFinishesCorrectly) {
   EXPECT_GE(dispatch["unknown_task_results"], 2);   // the never-issued one, and the worker's answer to the rogue task
   EXPECT_GE(dispatch["foreign_run_results"], 1);
   EXPECT_GE(dispatch["malformed_results"], 1);
+  EXPECT_GE(dispatch["impostor_results"], 1);   // claims to be "honest", from another participant
 
   Process reference({CoordinatorBinary(), "train", "--config", config, "--out", dir / "ref", "--in-process"},
                     dir / "ref.log");

@@ -89,7 +89,8 @@ TEST_F(SecurityTest, AnIdentityOfAnotherCaGetsNoTaskAndNoResultIn) {
   ExpectSameOutputs(ReadOutputs(dir_ / "out"), InProcess(config, dir_, "guarded"));
   const nlohmann::json summary = Summary(dir_ / "out");
   EXPECT_EQ(summary["workers_seen"], 1);
-  for (const char* counter : {"duplicate_results", "unknown_task_results", "foreign_run_results", "malformed_results"})
+  for (const char* counter : {"duplicate_results", "unknown_task_results", "foreign_run_results", "malformed_results",
+                              "unsolicited_results", "impostor_results"})
     EXPECT_EQ(summary["dispatch"][counter], 0) << counter;
   EXPECT_FALSE(FileContains(log, "worker-rogue"));
   EXPECT_FALSE(FileContains(dir_ / "worker-rogue.log", "learned run"));
