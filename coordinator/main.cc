@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
   cmd->add_option("--threads", train.threads, "Threads for --in-process (default: usable cores)")->check(CLI::NonNegativeNumber);
   cmd->add_flag("--resume", train.resume, "Continue the run in --out from its checkpoint");
   cmd->add_flag("--force", train.force, "Empty a non-empty --out and start over");
-  cmd->add_option("--domain", train.domain, "DDS domain id (default 0)")->check(CLI::Range(0, 232));
+  cmd->add_option("--domain", train.domain, "DDS domain id (default 0)")->check(CLI::Range(0, 232))->envname("CGNP_DOMAIN");
   cmd->add_option("--dds-config", train.dds_config, "Cyclone DDS config (default: configs/dds/loopback.xml)");
   cmd->add_option("--worker-binary", train.worker_binary, "cgnp-worker for --local-workers (default: beside this binary)");
   cmd->add_option("--verify-fraction", train.verify_fraction,
@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
   mon->add_flag("--once", monitor.once, "Print what is there and exit");
   mon->add_flag("--json", monitor.json, "Print JSON");
   mon->add_option("--timeout", monitor.timeout_s, "With --once: how long to wait for runs (s)");
-  mon->add_option("--domain", monitor.domain, "DDS domain id (default 0)")->check(CLI::Range(0, 232));
+  mon->add_option("--domain", monitor.domain, "DDS domain id (default 0)")->check(CLI::Range(0, 232))->envname("CGNP_DOMAIN");
   mon->add_option("--dds-config", monitor.dds_config, "Cyclone DDS config (default: configs/dds/loopback.xml)");
 
   cgnp::ReportOptions report;

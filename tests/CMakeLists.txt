@@ -98,6 +98,8 @@ add_executable(cgnp_integration_tests
   integration/distributed_training_test.cc
   integration/malformed_samples_test.cc
   integration/security_test.cc
+  integration/capture_test.cc
+  integration/container_test.cc
 )
 target_link_libraries(cgnp_integration_tests PRIVATE cgnp_dds cgnp GTest::gtest_main)
 target_compile_definitions(cgnp_integration_tests PRIVATE

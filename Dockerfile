@@ -1,0 +1,21 @@
+# One image with both programs: a worker by default, the coordinator on request
+# (README, "Scale out"). Built from Debian bookworm with the very package list and setup
+# code the scripts use (scripts/packages.txt, scripts/lib/setup.sh), so they cannot drift.
+#
+#   docker build -t cgnp .
+#   docker run --rm --network host -e CGNP_DDS_ADDRESS=10.0.0.12 -e CGNP_DDS_PEER=10.0.0.10 cgnp
+#   docker run --rm --network host -v $PWD/runs:/runs -e CGNP_DDS_ADDRESS=10.0.0.10 \
+#     -e CGNP_DDS_PEER=10.0.0.10 cgnp coordinator train --config /usr/share/cgnp/smoke.textproto --out /runs/smoke
+#
+# Environment: CYCLONEDDS_URI (a DDS config; default: /usr/share/cgnp/dds/lan.xml when
+# CGNP_DDS_ADDRESS is set, else loopback, inside the container only), CGNP_DDS_ADDRESS and
+# CGNP_DDS_PEER (for lan.xml), CGNP_THREADS (worker threads), CGNP_DOMAIN (DDS domain).
+FROM debian:bookworm
+COPY . /src
+RUN bash -c 'source /src/scripts/lib/setup.sh && cgnp_ensure_packages && cgnp_build /src/build' \
+ && install -m 755 /src/build/bin/cgnp-worker /src/build/bin/cgnp-coordinator /usr/local/bin/ \
+ && mkdir -p /usr/share/cgnp && cp -r /src/configs/. /usr/share/cgnp/ \
+ && install -m 755 /src/scripts/container_entrypoint.sh /usr/local/bin/cgnp-entrypoint \
+ && rm -rf /src/build && rm -rf /var/lib/apt/lists/*
+ENTRYPOINT ["/usr/local/bin/cgnp-entrypoint"]
+CMD ["worker"]
