@@ -49,7 +49,6 @@ DdsDispatcher::DdsDispatcher(dds_entity_t participant, const pb::RunDefinition& 
   result_topic_ = dds::CreateTopic(participant, TopicKind::kResults);
   status_topic_ = dds::CreateTopic(participant, TopicKind::kWorkerStatus);
   run_writer_ = dds::CreateWriter(participant, run_topic_.get(), TopicKind::kRunDefinition);
-  task_writer_ = dds::CreateWriter(participant, task_topic_.get(), TopicKind::kTasks);
   result_reader_ = dds::CreateReader(participant, result_topic_.get(), TopicKind::kResults);
   status_reader_ = dds::CreateReader(participant, status_topic_.get(), TopicKind::kWorkerStatus);
   waitset_ = dds::Entity(dds::Check(dds_create_waitset(participant), "creating a waitset"));
@@ -111,8 +110,13 @@ void DdsDispatcher::ReadStatus() {
     const bool was_alive = w.alive;
     w.alive = s.alive;
     if (s.alive && !s.build_fingerprint.empty()) {
+      if (w.participant.empty() || s.publication_handle != w.status.publication_handle) {
+        // A first status, or a worker restarted under the same id: a new participant.
+        const std::string participant = ParticipantOf(status_reader_.get(), s.publication_handle);
+        if (participant != w.participant) w.matched = false;
+        w.participant = participant;
+      }
       w.status = s;
-      if (w.participant.empty()) w.participant = ParticipantOf(status_reader_.get(), s.publication_handle);
       w.usable = s.build_fingerprint == kBuildFingerprint && s.protocol_version == cgnp_PROTOCOL_VERSION &&
                  s.capacity > 0;
       if (!w.usable && ignored_.insert(s.worker_id).second)
@@ -123,6 +127,7 @@ void DdsDispatcher::ReadStatus() {
       if (!was_alive && w.usable) spdlog::info("worker {} joined ({} threads, capacity {})", s.worker_id, s.threads, s.capacity);
     }
     if (was_alive && !w.alive) {
+      w.matched = false;   // its reader is gone with it; matched again when it is back
       spdlog::warn("worker {} is gone; its {} tasks go to others", s.worker_id, w.in_flight.size());
       const std::set<std::uint64_t> held = std::move(w.in_flight);
       w.in_flight.clear();
@@ -254,24 +259,27 @@ void DdsDispatcher::CheckDeadlines() {
     }
 }
 
-std::set<std::string> DdsDispatcher::MatchedTaskReaders() const {
-  std::set<std::string> matched;
-  dds_instance_handle_t handles[256];
-  const dds_return_t n = dds_get_matched_subscriptions(task_writer_.get(), handles, 256);
-  for (dds_return_t i = 0; i < n && i < 256; ++i) {
-    dds_builtintopic_endpoint_t* endpoint = dds_get_matched_subscription_data(task_writer_.get(), handles[i]);
+bool DdsDispatcher::ReaderMatched(const std::string& id, Worker& w) {
+  if (w.matched) return true;
+  if (!w.task_writer)
+    w.task_writer = dds::CreateWriter(participant_, task_topic_.get(), dds::TopicKind::kTasks, dds::TaskPartition(id));
+  dds_instance_handle_t handles[16];
+  const dds_return_t n = dds_get_matched_subscriptions(w.task_writer.get(), handles, 16);
+  for (dds_return_t i = 0; i < n && i < 16 && !w.matched; ++i) {
+    dds_builtintopic_endpoint_t* endpoint = dds_get_matched_subscription_data(w.task_writer.get(), handles[i]);
     if (!endpoint) continue;
-    matched.insert(GuidText(endpoint->participant_key));
+    w.matched = GuidText(endpoint->participant_key) == w.participant;
     dds_builtintopic_free_endpoint(endpoint);
   }
-  return matched;
+  return w.matched;
 }
 
 void DdsDispatcher::Dispatch() {
   if (pending_.empty()) return;
-  const std::set<std::string> matched = MatchedTaskReaders();
-  auto ready = [&](const Worker& w) { return Eligible(w) && matched.count(w.participant) > 0; };
-  const size_t ready_workers = std::count_if(workers_.begin(), workers_.end(), [&](const auto& e) { return ready(e.second); });
+  std::set<std::string> ready;
+  for (auto& [id, w] : workers_)
+    if (Eligible(w) && !w.participant.empty() && ReaderMatched(id, w)) ready.insert(id);
+  const size_t ready_workers = ready.size();
   if (ready_workers == 0) return;
   bool sent = true;
   while (sent && !pending_.empty()) {
@@ -280,7 +288,7 @@ void DdsDispatcher::Dispatch() {
     // generation is spread over every worker rather than queued at the first.
     const size_t share = (pending_.size() + ready_workers - 1) / ready_workers;
     for (auto& [id, w] : workers_) {
-      if (!ready(w) || pending_.empty()) continue;
+      if (!ready.count(id) || pending_.empty()) continue;
       const int free = Window(w) - static_cast<int>(w.in_flight.size());
       if (free <= 0) continue;
       dds::TaskBatchMsg batch{id, run_id_, content_hash_, {}};
@@ -300,7 +308,7 @@ void DdsDispatcher::Dispatch() {
         it = pending_.erase(it);
       }
       if (batch.tasks.empty()) continue;
-      dds::Write(task_writer_.get(), batch);
+      dds::Write(w.task_writer.get(), batch);
       seen_.insert(id);
       tasks_sent_ += batch.tasks.size();
       ++batches_sent_;

@@ -21,7 +21,9 @@ namespace cgnp {
 //   - workers advertise themselves on cgnp_worker_status; only those whose build
 //     fingerprint and protocol version match the coordinator's are used (the others are
 //     logged once, with the reason);
-//   - each task goes to one worker, once the worker's task reader is matched, in batches of
+//   - each task goes to one worker, in that worker's own partition of the task topic (a
+//     writer per worker, so a batch travels to its worker only), once the worker's task
+//     reader is matched, in batches of
 //     at most batch_size, never more than the worker's advertised capacity at once (nor
 //     more than Window allows), round-robin so every worker gets work; a worker that joins
 //     mid-generation is used on the next pass (within 0.1 s);
@@ -61,6 +63,8 @@ class DdsDispatcher : public Evaluator {
     bool usable = false;            // matching fingerprint and protocol
     bool quarantined = false;       // caught giving wrong results
     std::string participant;        // its participant's GUID, to see its task reader matched
+    dds::Entity task_writer;        // in the worker's partition (dds::TaskPartition)
+    bool matched = false;           // task_writer has matched the worker's task reader
     std::set<std::uint64_t> in_flight;   // ids of tasks it holds, of this call or earlier ones
   };
   struct TaskState {
@@ -83,9 +87,9 @@ class DdsDispatcher : public Evaluator {
   bool FromItsParticipant(const dds::ResultBatchMsg& batch);
   void CheckDeadlines();
   void Dispatch();
-  // Participants whose task readers our task writer has matched: tasks written to a worker
-  // before that would be lost (the topic is volatile).
-  std::set<std::string> MatchedTaskReaders() const;
+  // Whether worker `id`'s task reader is matched by its task writer (made here when
+  // missing): tasks written before that would be lost (the topic is volatile).
+  bool ReaderMatched(const std::string& id, Worker& w);
   void WaitForWork(Clock::time_point& waiting_since);
   // Whether `w` may be given tasks at all (alive, matching, not quarantined), and task `i`.
   static bool Eligible(const Worker& w) { return w.alive && w.usable && !w.quarantined; }
@@ -104,7 +108,7 @@ class DdsDispatcher : public Evaluator {
   std::string run_id_;
   std::uint64_t content_hash_ = 0;
   dds::Entity run_topic_, task_topic_, result_topic_, status_topic_;
-  dds::Entity run_writer_, task_writer_, result_reader_, status_reader_;
+  dds::Entity run_writer_, result_reader_, status_reader_;
   dds::Entity waitset_, result_condition_, status_condition_;
 
   std::map<std::string, Worker> workers_;

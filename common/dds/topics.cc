@@ -71,14 +71,22 @@ Entity CreateTopic(dds_entity_t participant, TopicKind kind) {
                       TopicName(kind)));
 }
 
-Entity CreateReader(dds_entity_t participant, dds_entity_t topic, TopicKind kind) {
+Entity CreateReader(dds_entity_t participant, dds_entity_t topic, TopicKind kind, const std::string& partition) {
   const Qos qos = QosFor(kind);
+  if (!partition.empty()) dds_qset_partition1(qos.get(), partition.c_str());
   return Entity(Check(dds_create_reader(participant, topic, qos.get(), nullptr), "creating a reader"));
 }
 
-Entity CreateWriter(dds_entity_t participant, dds_entity_t topic, TopicKind kind) {
+Entity CreateWriter(dds_entity_t participant, dds_entity_t topic, TopicKind kind, const std::string& partition) {
   const Qos qos = QosFor(kind);
+  if (!partition.empty()) dds_qset_partition1(qos.get(), partition.c_str());
   return Entity(Check(dds_create_writer(participant, topic, qos.get(), nullptr), "creating a writer"));
+}
+
+std::string TaskPartition(const std::string& worker_id) { return "cgnp.tasks." + worker_id; }
+
+bool ValidWorkerId(const std::string& worker_id) {
+  return !worker_id.empty() && worker_id.find_first_of("*?[]\\") == std::string::npos;
 }
 
 }  // namespace cgnp::dds

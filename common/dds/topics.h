@@ -1,6 +1,8 @@
 #ifndef CGNP_DDS_TOPICS_H_
 #define CGNP_DDS_TOPICS_H_
 
+#include <string>
+
 #include "dds/entity.h"
 
 namespace cgnp::dds {
@@ -13,10 +15,19 @@ const char* TopicName(TopicKind kind);
 // A participant on `domain` (the DDS config was chosen by SelectDdsConfig before).
 Entity CreateParticipant(int domain);
 
-// The topic, and readers and writers with the topic's QoS.
+// The topic, and readers and writers with the topic's QoS, in the default partition or in
+// `partition`.
 Entity CreateTopic(dds_entity_t participant, TopicKind kind);
-Entity CreateReader(dds_entity_t participant, dds_entity_t topic, TopicKind kind);
-Entity CreateWriter(dds_entity_t participant, dds_entity_t topic, TopicKind kind);
+Entity CreateReader(dds_entity_t participant, dds_entity_t topic, TopicKind kind, const std::string& partition = "");
+Entity CreateWriter(dds_entity_t participant, dds_entity_t topic, TopicKind kind, const std::string& partition = "");
+
+// The partition of worker `worker_id`'s tasks: the coordinator writes each worker's tasks
+// there, so that a batch travels to its worker only, not to every worker on the domain.
+std::string TaskPartition(const std::string& worker_id);
+
+// Whether `worker_id` may name a worker: not empty, and none of the partition wildcards
+// * ? [ ] \ (which would let it read other workers' tasks).
+bool ValidWorkerId(const std::string& worker_id);
 
 }  // namespace cgnp::dds
 

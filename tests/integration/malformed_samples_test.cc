@@ -32,7 +32,9 @@ TEST(MalformedSamplesTest, AreRejectedAndCountedWhileTheRunFinishesCorrectly) {
   dds::Entity result_topic = dds::CreateTopic(participant.get(), TopicKind::kResults);
   dds::Entity result_writer = dds::CreateWriter(participant.get(), result_topic.get(), TopicKind::kResults);
   dds::Entity task_topic = dds::CreateTopic(participant.get(), TopicKind::kTasks);
-  dds::Entity task_writer = dds::CreateWriter(participant.get(), task_topic.get(), TopicKind::kTasks);
+  // In the honest worker's own task partition, where the coordinator writes its tasks.
+  dds::Entity task_writer = dds::CreateWriter(participant.get(), task_topic.get(), TopicKind::kTasks,
+                                              dds::TaskPartition("honest"));
 
   Process worker(WorkerCommand(domain, {"--worker-id", "honest"}), dir / "worker.log");
   Process coordinator(TrainCommand(config, dir / "out", domain), dir / "coordinator.log");

@@ -184,7 +184,8 @@ class Peer {
     result_topic_ = dds::CreateTopic(p, TopicKind::kResults);
     status_topic_ = dds::CreateTopic(p, TopicKind::kWorkerStatus);
     definition_writer_ = dds::CreateWriter(p, definition_topic_.get(), TopicKind::kRunDefinition);
-    task_writer_ = dds::CreateWriter(p, task_topic_.get(), TopicKind::kTasks);
+    // Every worker's task partition (a wildcard): batches are told apart by worker id.
+    task_writer_ = dds::CreateWriter(p, task_topic_.get(), TopicKind::kTasks, dds::TaskPartition("*"));
     result_reader_ = dds::CreateReader(p, result_topic_.get(), TopicKind::kResults);
     status_reader_ = dds::CreateReader(p, status_topic_.get(), TopicKind::kWorkerStatus);
     waitset_ = dds::Entity(dds::Check(dds_create_waitset(p), "waitset"));

@@ -184,6 +184,8 @@ WorkerService::WorkerService(WorkerOptions options, std::shared_ptr<spdlog::logg
   if (options_.threads < 1) throw InputError("--threads: must be at least 1");
   if (options_.domain < 0 || options_.domain > 232) throw InputError("--domain: must be 0..232");
   if (options_.worker_id.empty()) options_.worker_id = DefaultWorkerId();
+  if (!dds::ValidWorkerId(options_.worker_id))
+    throw InputError("--worker-id '" + options_.worker_id + "': must not contain * ? [ ] or \\ (partition wildcards)");
   host_ = HostName();
   fingerprint_ = options_.test_fingerprint.empty() ? kBuildFingerprint : options_.test_fingerprint;
   protocol_version_ = cgnp_PROTOCOL_VERSION;
@@ -205,7 +207,7 @@ WorkerService::WorkerService(WorkerOptions options, std::shared_ptr<spdlog::logg
   dds::Check(dds_set_topic_filter_and_arg(task_topic_.get(), ForThisWorker, &options_.worker_id),
              "setting the task filter");
   definition_reader_ = dds::CreateReader(p, definition_topic_.get(), TopicKind::kRunDefinition);
-  task_reader_ = dds::CreateReader(p, task_topic_.get(), TopicKind::kTasks);
+  task_reader_ = dds::CreateReader(p, task_topic_.get(), TopicKind::kTasks, dds::TaskPartition(options_.worker_id));
   result_writer_ = dds::CreateWriter(p, result_topic_.get(), TopicKind::kResults);
   status_writer_ = dds::CreateWriter(p, status_topic_.get(), TopicKind::kWorkerStatus);
 
