@@ -220,6 +220,8 @@ std::string Report(const StageRun& run, const nlohmann::json& heldout, const std
   const double best = SummaryNumber(s, "best_fitness");
   const bool local_max = s.value("hc_local_max_reached", false);
   Table training({"", "ours", "thesis"}, {false, true, true});
+  if (s.contains("template_fitness"))   // the GA started from the template's own design
+    training.Row({"the template as written (first individual)", Significant(SummaryNumber(s, "template_fitness")), ""});
   training.Row({"GA best", Significant(ga), thesis.ga_best});
   training.Row({"after hill climbing", Significant(hc) + (ga != 0 ? " (" + std::string(hc >= ga ? "+" : "") +
                                                                        Percent((hc - ga) / std::fabs(ga), 2) + ")"

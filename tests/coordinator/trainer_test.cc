@@ -117,5 +117,18 @@ TEST_F(TrainerTest, WithoutTheReplayTheLiesWouldShow) {
   EXPECT_NE(o.generations, clean_.generations);
 }
 
+TEST_F(TrainerTest, ASeededGaStartsFromTheTemplateAndSaysWhatItWasWorth) {
+  EXPECT_FALSE(clean_.summary.contains("template_fitness"));   // unseeded
+  std::string config = ReadFile(In(dir_, "smoke.textproto"));
+  const std::string ga = "ga { population: 12 generations: 4";
+  config.replace(config.find(ga), ga.size(), ga + " seed_with_template: true");
+  std::ofstream(In(dir_, "smoke.textproto")) << config;
+  const Outputs seeded = Train(dir_, "seeded", nullptr);
+  ASSERT_TRUE(seeded.summary.contains("template_fitness"));
+  const double template_fitness = seeded.summary["template_fitness"];
+  EXPECT_GE(seeded.summary["ga_best_fitness"].get<double>(), template_fitness);   // elitism keeps it
+  EXPECT_NE(seeded.generations, clean_.generations);   // the first individual differs
+}
+
 }  // namespace
 }  // namespace cgnp
