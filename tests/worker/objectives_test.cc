@@ -44,8 +44,9 @@ TEST(ObjectivesTest, GoalKeeperFollowsEquation7_4WithThePenalty) {
   t.line_distance_sum_mm = 200;         // mean 20, x 2.5 = 50
   t.north_angle_sum_deg = 100;          // mean 10
   t.seconds_in_goal = 2;
-  EXPECT_NEAR(ScoreGoalKeeper(t, 0), 1000 / (400 + 2000 + 20 * 110.0), 1e-12);
-  EXPECT_NEAR(ScoreGoalKeeper(t, 100), 1000 / (400 + 2000 + 20 * 110.0 + 200), 1e-12);
+  EXPECT_NEAR(ScoreGoalKeeper(t), 1000 / (400 + 2000 + 20 * 110.0), 1e-12);
+  EXPECT_NEAR(ScoreGoalKeeper(t, {100, 0, 0}), 1000 / (400 + 2000 + 20 * 110.0 + 200), 1e-12);
+  EXPECT_NEAR(ScoreGoalKeeper(t, {100, 40, 3}), 1000 / (400 + 2000 + 20 * 110.0 + 200 + 120), 1e-12);
 }
 
 }  // namespace

@@ -67,7 +67,7 @@ Evaluation RunGoalKeeper(const Network* network, const pb::Scenario& scenario, s
     player.Play(shot);
   }
   Evaluation e;
-  e.fitness = ScoreGoalKeeper(totals, g.goal_entry_penalty());
+  e.fitness = ScoreGoalKeeper(totals, {g.goal_entry_penalty(), g.unrecovered_penalty(), displacements - recoveries});
   const double iterations = static_cast<double>(std::max(1L, totals.iterations));
   e.metrics = ShotMetrics(totals);
   e.metrics.insert({{"displacements", static_cast<double>(displacements)},

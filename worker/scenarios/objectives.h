@@ -56,10 +56,18 @@ std::map<std::string, double> ShotMetrics(const ShotTotals& totals);
 // Eq. 7.3: 1000 / (40 goals + 40/1000 x sum of distances in saves + AvgIter), AvgIter the
 // mean over steps of 20 x the distance to the interception point.
 double ScoreGoalDefending(const ShotTotals& totals);
+// What the keeper scenario adds to Eq. 7.4 beyond the thesis (both 0 there).
+struct KeeperPenalties {
+  double per_second_in_goal = 0;     // goal_keeper.goal_entry_penalty
+  double per_unrecovered = 0;        // goal_keeper.unrecovered_penalty
+  int unrecovered = 0;               // displacements not recovered before the ball's release
+};
+
 // Eq. 7.4: 1000 / (40 goals + 40/1000 x sum of distances in saves + 20 AvgIter
-// + goal_entry_penalty x seconds in the goal), AvgIter the mean over steps of (distance to
-// the interception point + 2.5 x distance to the keeper line + |angle to north|).
-double ScoreGoalKeeper(const ShotTotals& totals, double goal_entry_penalty);
+// + per_second_in_goal x seconds in the goal + per_unrecovered x unrecovered), AvgIter the
+// mean over steps of (distance to the interception point + 2.5 x distance to the keeper
+// line + |angle to north|).
+double ScoreGoalKeeper(const ShotTotals& totals, const KeeperPenalties& penalties = {});
 
 }  // namespace cgnp
 
