@@ -413,5 +413,15 @@ TEST_F(EvalCliTest, AnOutOfRangeScenarioSettingIsAnErrorNamingTheField) {
   EXPECT_TRUE(Mentions(run, "bad.textproto: goal_defending.shots"));
 }
 
+TEST_F(CliTest, ServeRefusesAWorkerIdThatWouldReadOtherWorkersTasks) {
+  // A partition wildcard in the id would match every worker's task partition.
+  for (const char* id : {"w*", "w?", "w[1]", "w\\1"}) {
+    const Result run = Worker({"serve", "--worker-id", id, "--domain", "150", "--dds-config",
+                               Source("configs/dds/loopback.xml")});
+    EXPECT_TRUE(FailedCleanly(run)) << id;
+    EXPECT_TRUE(Mentions(run, "--worker-id")) << id;
+  }
+}
+
 }  // namespace
 }  // namespace cgnp
