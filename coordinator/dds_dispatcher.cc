@@ -162,7 +162,7 @@ void DdsDispatcher::Accept(const dds::ResultMsg& r, const std::string& worker, s
   }
   const size_t i = found->second;
   TaskState& t = state_[i];
-  if (t.done || !MayTake(worker, i)) {
+  if (t.done) {
     ++duplicates_;
     return;
   }
@@ -276,10 +276,11 @@ bool DdsDispatcher::ReaderMatched(const std::string& id, Worker& w) {
 
 void DdsDispatcher::Dispatch() {
   if (pending_.empty()) return;
-  std::set<std::string> ready;
-  for (auto& [id, w] : workers_)
-    if (Eligible(w) && !w.participant.empty() && ReaderMatched(id, w)) ready.insert(id);
-  const size_t ready_workers = ready.size();
+  auto ready = [this](const std::string& id, Worker& w) {
+    return Eligible(w) && !w.participant.empty() && ReaderMatched(id, w);   // cached once matched
+  };
+  size_t ready_workers = 0;
+  for (auto& [id, w] : workers_) ready_workers += ready(id, w);
   if (ready_workers == 0) return;
   bool sent = true;
   while (sent && !pending_.empty()) {
@@ -288,7 +289,7 @@ void DdsDispatcher::Dispatch() {
     // generation is spread over every worker rather than queued at the first.
     const size_t share = (pending_.size() + ready_workers - 1) / ready_workers;
     for (auto& [id, w] : workers_) {
-      if (!ready.count(id) || pending_.empty()) continue;
+      if (!ready(id, w) || pending_.empty()) continue;
       const int free = Window(w) - static_cast<int>(w.in_flight.size());
       if (free <= 0) continue;
       dds::TaskBatchMsg batch{id, run_id_, content_hash_, {}};

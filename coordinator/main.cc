@@ -31,7 +31,8 @@ int main(int argc, char** argv) {
   cmd->add_option("--verify-fraction", train.verify_fraction,
                   "Share of tasks evaluated again on a second worker, 0..1; a worker caught giving a wrong "
                   "result is quarantined and the run ends as if it had never taken part (default: the "
-                  "config's dispatch.verify_fraction, 0)");
+                  "config's dispatch.verify_fraction, 0)")
+      ->check(CLI::Range(0.0, 1.0));
 
   cgnp::MonitorOptions monitor;
   CLI::App* mon = app.add_subcommand("monitor", "List the runs on a DDS domain and follow them");

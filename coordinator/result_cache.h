@@ -7,6 +7,7 @@
 
 #include "cgnp/genome.h"
 #include "proto/training.pb.h"
+#include "service/run_evaluator.h"
 
 namespace cgnp {
 
@@ -18,6 +19,10 @@ class ResultCache {
     double fitness = 0;
     std::map<std::string, double> metrics;
     std::string worker;   // who computed it ("" in-process)
+
+    static Entry Of(const TaskResult& r) { return {r.fitness, r.metrics, r.worker}; }
+    // The same value, bit for bit, whoever computed it.
+    bool SameValue(const Entry& other) const { return fitness == other.fitness && metrics == other.metrics; }
   };
 
   const Entry* Find(const Genome& genome) const;

@@ -65,13 +65,9 @@ std::string ResumeCommand(const TrainOptions& o) {
 
 int RunTrain(const TrainOptions& options) {
   TrainingPlan plan = LoadTrainingPlan(options.config, options.preset, options.seed);
-  if (options.verify_fraction) {
-    // After the config's hash: verification never changes results, so a run may be resumed with
-    // or without it.
-    if (!(*options.verify_fraction >= 0 && *options.verify_fraction <= 1))
-      throw InputError("--verify-fraction: " + std::to_string(*options.verify_fraction) + " is not in [0, 1]");
-    plan.config.mutable_dispatch()->set_verify_fraction(*options.verify_fraction);
-  }
+  // After the config's hash: verification never changes results, so a run may be resumed with
+  // or without it.
+  if (options.verify_fraction) plan.config.mutable_dispatch()->set_verify_fraction(*options.verify_fraction);
   PrepareOutDir(options);
   SetUpLogging(options.out);
   std::signal(SIGINT, OnInterrupt);

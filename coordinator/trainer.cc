@@ -4,9 +4,9 @@
 #include <cstdio>
 #include <numeric>
 
-#include "cgnp/network_io.h"
 #include <spdlog/spdlog.h>
 
+#include "cgnp/network_io.h"
 #include "hill_climbing.h"
 #include "util/input_error.h"
 #include "util/json_text.h"
@@ -76,7 +76,7 @@ std::vector<double> Trainer::EvaluateGenomes(const std::vector<Genome>& genomes)
   }
   const std::vector<TaskResult> results = evaluator_.EvaluateAll(tasks);
   for (size_t i = 0; i < tasks.size(); ++i)
-    cache_.Put(tasks[i].genome, {results[i].fitness, results[i].metrics, results[i].worker});
+    cache_.Put(tasks[i].genome, ResultCache::Entry::Of(results[i]));
   evaluations_ += tasks.size();
   RedoQuarantinedResults();
   std::vector<double> fitness;
@@ -200,12 +200,12 @@ void Trainer::RedoQuarantinedResults() {
     const std::vector<TaskResult> again = evaluator_.EvaluateAll(tasks);
     for (size_t i = 0; i < tasks.size(); ++i) {
       ResultCache& holder = cache_.Find(tasks[i].genome) ? cache_ : store_;
-      const ResultCache::Entry* old = holder.Find(tasks[i].genome);
-      if (old->fitness != again[i].fitness || old->metrics != again[i].metrics) {
+      const ResultCache::Entry redone = ResultCache::Entry::Of(again[i]);
+      if (!holder.Find(tasks[i].genome)->SameValue(redone)) {
         wrong = true;
         who = worker;
       }
-      holder.Put(tasks[i].genome, {again[i].fitness, again[i].metrics, again[i].worker});
+      holder.Put(tasks[i].genome, redone);
     }
   }
   if (wrong) throw ReplayNeeded("results of worker " + who + " were wrong");

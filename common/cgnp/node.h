@@ -26,6 +26,11 @@ struct ExecutionContext {
   double Read(VariableId id) const { return env.Read(id, target); }
 };
 
+// The target a node bound to `own` reads under a parent reading `inherited`.
+inline pb::Target Rebind(pb::Target own, pb::Target inherited) {
+  return own == pb::TARGET_INHERIT ? inherited : own;
+}
+
 // Receives a node's optimised genes in genome order: each with its name (a path such as
 // "nodes[2].compare"), its allele set, and the field that holds its value, so that one walk
 // serves listing, encoding and decoding (common/cgnp/genome.h).

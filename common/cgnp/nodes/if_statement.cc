@@ -33,8 +33,7 @@ IfStatement::IfStatement(const pb::IfStatement& proto, VariableId variable,
       compare_(proto.compare()), compare_alleles_(std::move(compare_alleles)) {}
 
 int IfStatement::Execute(ExecutionContext& ctx) {
-  const pb::Target target = proto_.target() == pb::TARGET_INHERIT ? ctx.target : proto_.target();
-  const double value = ctx.env.Read(variable_, target);
+  const double value = ctx.env.Read(variable_, Rebind(proto_.target(), ctx.target));
   const bool holds = comparison_ == pb::IfStatement::LESS ? value < compare_ : value > compare_;
   return holds ? 0 : 1;
 }

@@ -49,7 +49,7 @@ SubNetwork::SubNetwork(const pb::SubNetwork& proto, Network network)
     : proto_(proto), network_(std::move(network)) {}
 
 int SubNetwork::Execute(ExecutionContext& ctx) {
-  ExecutionContext inner{ctx.env, proto_.target() == pb::TARGET_INHERIT ? ctx.target : proto_.target(),
+  ExecutionContext inner{ctx.env, Rebind(proto_.target(), ctx.target),
                          ctx.trace, ctx.layer + 1};
   network_.Execute(inner);
   return 0;
