@@ -92,9 +92,7 @@ void DdsDispatcher::Quarantine(const std::string& worker) {
   w.quarantined = true;
   quarantined_.push_back(worker);
   spdlog::warn("worker {} quarantined: it gets no more tasks and its results are dropped", worker);
-  const std::set<std::uint64_t> held = std::move(w.in_flight);
-  w.in_flight.clear();
-  for (std::uint64_t task_id : held) Requeue(task_id, "worker quarantined");
+  RequeueAll(w, "worker quarantined");
 }
 
 bool DdsDispatcher::SomeWorkerForPending() const {
@@ -129,11 +127,15 @@ void DdsDispatcher::ReadStatus() {
     if (was_alive && !w.alive) {
       w.matched = false;   // its reader is gone with it; matched again when it is back
       spdlog::warn("worker {} is gone; its {} tasks go to others", s.worker_id, w.in_flight.size());
-      const std::set<std::uint64_t> held = std::move(w.in_flight);
-      w.in_flight.clear();
-      for (std::uint64_t task_id : held) Requeue(task_id, "worker gone");
+      RequeueAll(w, "worker gone");
     }
   }
+}
+
+void DdsDispatcher::RequeueAll(Worker& w, const char* why) {
+  const std::set<std::uint64_t> held = std::move(w.in_flight);
+  w.in_flight.clear();
+  for (std::uint64_t task_id : held) Requeue(task_id, why);
 }
 
 void DdsDispatcher::Requeue(std::uint64_t task_id, const char* why) {

@@ -82,6 +82,8 @@ class DdsDispatcher : public Evaluator {
   void ReadResults(std::vector<TaskResult>& results, size_t& done);
   void Accept(const dds::ResultMsg& r, const std::string& worker, std::vector<TaskResult>& results, size_t& done);
   void Requeue(std::uint64_t task_id, const char* why);
+  // Requeues every task `w` holds (it died, left or was quarantined).
+  void RequeueAll(Worker& w, const char* why);
   // Whether `batch` was written by the participant that advertised its worker id (or by
   // anyone, for ids never advertised: their results are then judged task by task).
   bool FromItsParticipant(const dds::ResultBatchMsg& batch);
