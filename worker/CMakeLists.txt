@@ -4,6 +4,7 @@ add_library(cgnp_sim STATIC
   sim/robot.cc
   sim/ball.cc
   sim/world.cc
+  sim/box2d_timer.cc
   sim/sensors.cc
   scenarios/scenario_config.cc
   scenarios/objectives.cc
@@ -19,6 +20,9 @@ add_library(cgnp_sim STATIC
 )
 target_include_directories(cgnp_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cgnp_sim PUBLIC cgnp box2d::box2d cgnp_dds spdlog::spdlog)
+# Every program with the simulation takes sim/box2d_timer.cc's timer in place of Box2D's:
+# nothing else refers to it, so without this the archive member would be left out.
+target_link_options(cgnp_sim INTERFACE "LINKER:--undefined=_ZN7b2Timer5ResetEv")
 
 # Pictures of the field and of episodes (cairo): `cgnp-worker render`, `cgnp-coordinator report`.
 add_library(cgnp_render STATIC
