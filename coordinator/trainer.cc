@@ -1,6 +1,7 @@
 #include "trainer.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <numeric>
 
@@ -36,6 +37,14 @@ GaParameters ParametersOf(const pb::GaSettings& ga) {
 
 double Seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+// The seconds column of generations.csv rows, summed: the training time of a checkpoint
+// written before checkpoints carried it (it leaves out the time lost to interruptions).
+double SumOfRowSeconds(const std::vector<std::string>& rows) {
+  double sum = 0;
+  for (const std::string& row : rows) sum += std::strtod(row.c_str() + row.rfind(',') + 1, nullptr);
+  return sum;
 }
 
 void ToProto(const std::vector<Individual>& in, google::protobuf::RepeatedPtrField<pb::Individual>* out) {
@@ -118,7 +127,7 @@ void Trainer::Report(const std::string& phase, int generation, const std::vector
   r.evaluations_done = evaluations_;
   r.evaluations_total = static_cast<std::uint64_t>(plan_.config.ga().population()) * (r.generations + 1);
   r.workers_alive = evaluator_.workers_alive();
-  r.elapsed_s = Seconds(started_);
+  r.elapsed_s = TrainingSeconds();
   if (phase == "ga" && generation >= 0 && generation < r.generations)
     r.eta_s = r.elapsed_s / (generation + 1) * (r.generations - generation);
   progress_->Report(r);
@@ -250,6 +259,8 @@ TrainingOutcome Trainer::Run(bool resume) {
   return outcome;
 }
 
+double Trainer::TrainingSeconds() const { return seconds_before_ + Seconds(started_); }
+
 void Trainer::SaveCheckpoint(const std::string& phase) {
   pb::Checkpoint c;
   c.set_config_hash(plan_.config_hash);
@@ -265,6 +276,7 @@ void Trainer::SaveCheckpoint(const std::string& phase) {
   c.set_evaluations(evaluations_);
   c.set_ga_best_fitness(ga_best_);
   c.set_next_task_id(next_task_id_);
+  c.set_training_seconds(TrainingSeconds());
   for (const std::string& worker : redone_) c.add_quarantined_workers(worker);
   WriteFileAtomically(out_dir_ + "/checkpoint.pb", c.SerializeAsString());
 }
@@ -288,6 +300,7 @@ void Trainer::LoadCheckpoint() {
   evaluations_ = c.evaluations();
   ga_best_ = c.ga_best_fitness();
   next_task_id_ = c.next_task_id();
+  seconds_before_ = c.training_seconds() > 0 ? c.training_seconds() : SumOfRowSeconds(rows_);
   for (const std::string& worker : c.quarantined_workers()) {
     evaluator_.Quarantine(worker);
     redone_.insert(worker);
@@ -306,6 +319,7 @@ void Trainer::WriteOutputs(const TrainingOutcome& outcome) {
     for (const auto& [name, value] : e->metrics) metrics[name] = value;
   nlohmann::json summary = {
       {"name", plan_.config.name()},
+      {"preset", plan_.preset},
       {"status", "done"},
       {"best_fitness", outcome.best_fitness},
       {"ga_best_fitness", outcome.ga_best_fitness},
@@ -314,7 +328,7 @@ void Trainer::WriteOutputs(const TrainingOutcome& outcome) {
       {"hc_rounds", hc_round_},
       {"evaluations", outcome.evaluations},
       {"best_metrics", metrics},
-      {"wall_seconds", Seconds(started_)},
+      {"wall_seconds", TrainingSeconds()},
       {"workers_seen", evaluator_.workers_seen()},
       {"dispatch", evaluator_.Counters()},
   };
@@ -328,7 +342,7 @@ void Trainer::WriteFailure(const std::string& status, const std::string& message
   nlohmann::json summary = {
       {"name", plan_.config.name()},  {"status", status},       {"message", message},
       {"generation", generation_},    {"hc_rounds", hc_round_}, {"evaluations", evaluations_},
-      {"wall_seconds", Seconds(started_)}, {"workers_seen", evaluator_.workers_seen()},
+      {"wall_seconds", TrainingSeconds()}, {"workers_seen", evaluator_.workers_seen()},
       {"dispatch", evaluator_.Counters()},
   };
   WriteFileAtomically(out_dir_ + "/summary.json", JsonText(summary));

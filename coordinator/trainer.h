@@ -61,6 +61,8 @@ class Trainer {
   void AddRow(int generation, const std::vector<Individual>& individuals, double seconds);
   void Report(const std::string& phase, int generation, const std::vector<Individual>& individuals);
   void SaveCheckpoint(const std::string& phase);
+  // Wall time spent training this config: this run's, plus that of the runs it resumes.
+  double TrainingSeconds() const;
   void LoadCheckpoint();
   void WriteOutputs(const TrainingOutcome& outcome);
   // Evaluates again the results of workers quarantined since the last call; throws
@@ -93,6 +95,7 @@ class Trainer {
   std::uint64_t next_task_id_ = 1;
   double ga_best_ = 0;
   std::vector<std::string> rows_;
+  double seconds_before_ = 0;         // training time of the runs this one resumes
 
   std::chrono::steady_clock::time_point started_;
   std::chrono::steady_clock::time_point row_started_;

@@ -69,6 +69,7 @@ std::string PresetNames(const pb::TrainingConfig& config) {
 TrainingPlan LoadTrainingPlan(const std::string& path, const std::string& preset_name,
                               std::optional<std::uint64_t> seed) {
   TrainingPlan plan;
+  plan.preset = preset_name;
   pb::TrainingConfig& config = plan.config;
   ParseTextProto(ReadFile(path), path, &config);
   pb::Scenario scenario_overrides;

@@ -16,6 +16,7 @@ struct TrainingPlan {
   pb::TrainingConfig config;
   pb::RunDefinition definition;   // run_id is set when the run starts
   std::string config_hash;        // identifies config + seed + definition, for --resume
+  std::string preset;             // the preset applied ("" for none)
 };
 
 // Reads `path` (text format). `preset` names one of its presets ("" for none); `seed`

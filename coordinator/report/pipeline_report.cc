@@ -39,6 +39,7 @@ struct StageEntry {
   nlohmann::json summary;                  // empty when there is none
   std::optional<nlohmann::json> heldout;   // when the stage finished and was reported
   std::string status;                      // summary.json's status ("" without one)
+  std::string preset;                      // the preset it was trained with, when it finished
 };
 
 // Whether heldout.json stands for the trained network on `seed`.
@@ -134,6 +135,19 @@ ResultRow Results(Stage stage, const nlohmann::json& h) {
   return row;
 }
 
+// The preset every stage was trained with ("" when they differ).
+std::string CommonPreset(const std::vector<StageEntry>& entries) {
+  for (const StageEntry& e : entries)
+    if (e.preset != entries.front().preset) return "";
+  return entries.front().preset;
+}
+
+ResultRow TrainingTime(const std::string& preset, double seconds) {
+  const double target = TrainingTimeTarget(preset);
+  return ResultRow{Duration(seconds) + " of training, stages summed", "12 h for the keeper stage alone",
+                   "\u2264 " + Duration(target) + " (" + preset + " preset, 2 cores)", TrainingTimeVerdict(seconds, target)};
+}
+
 std::string StageLink(const StageEntry& e) {
   return "[" + ThesisOf(e.stage).title + "](" + StageName(e.stage) + "/report.md)";
 }
@@ -150,17 +164,18 @@ void WritePipelineReport(const std::string& dir_in, std::uint64_t heldout_seed) 
   for (Stage stage : AllStages()) {
     const std::string stage_dir = dir + "/" + StageName(stage);
     if (!fs::is_directory(stage_dir)) continue;
-    StageEntry e{stage, stage_dir, nlohmann::json::object(), std::nullopt, ""};
+    StageEntry e{stage, stage_dir, nlohmann::json::object(), std::nullopt, "", ""};
     const std::string summary_path = stage_dir + "/summary.json";
     if (fs::is_regular_file(summary_path)) {
       e.summary = ReadJsonFile(summary_path);
       if (e.summary.is_object()) e.status = e.summary.value("status", "");
     }
     if (e.status == "done") {
+      StageRunOptions options;
+      options.dir = stage_dir;
+      options.stage = StageName(stage);
+      e.preset = ReadStageRun(options).preset;
       if (!HeldoutCurrent(stage_dir, heldout_seed)) {
-        StageRunOptions options;
-        options.dir = stage_dir;
-        options.stage = StageName(stage);
         e.heldout = WriteStageReport(options, heldout_seed);
       } else {
         e.heldout = ReadJsonFile(stage_dir + "/heldout.json");
@@ -190,6 +205,14 @@ void WritePipelineReport(const std::string& dir_in, std::uint64_t heldout_seed) 
     }
     const ResultRow row = Results(e.stage, *e.heldout);
     results.Row({StageLink(e) + " (`" + StageName(e.stage) + "`)", row.ours, row.thesis, row.target, row.met});
+    ++judged;
+    if (row.met.rfind("yes", 0) == 0) ++met;
+  }
+  const std::string preset = CommonPreset(entries);
+  const bool all_done = judged == static_cast<int>(entries.size()) && entries.size() == AllStages().size();
+  if (all_done && TrainingTimeTarget(preset) > 0) {
+    const ResultRow row = TrainingTime(preset, wall);
+    results.Row({"Whole pipeline", row.ours, row.thesis, row.target, row.met});
     ++judged;
     if (row.met.rfind("yes", 0) == 0) ++met;
   }
@@ -223,6 +246,17 @@ void WritePipelineReport(const std::string& dir_in, std::uint64_t heldout_seed) 
     md += "Episode (thesis " + thesis.episode_figure + "):\n\n![episode](" + name + "/episode.png)\n\n";
   }
   WriteFileAtomically(dir + "/report.md", md);
+}
+
+double TrainingTimeTarget(const std::string& preset) {
+  if (preset == "quick") return 10 * 60;
+  if (preset == "thesis") return 60 * 60;
+  return 0;
+}
+
+std::string TrainingTimeVerdict(double seconds, double target) {
+  if (seconds <= target) return "yes (" + Duration(target - seconds) + " to spare)";
+  return "no: " + Duration(seconds - target) + " over (" + Fixed(seconds / target, 2) + " x)";
 }
 
 }  // namespace cgnp::report

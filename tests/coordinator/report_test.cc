@@ -18,6 +18,7 @@
 #include "command_runner.h"
 #include "report/fitness_plot.h"
 #include "report/network_dot.h"
+#include "report/pipeline_report.h"
 #include "util/input_error.h"
 
 namespace {
@@ -289,6 +290,14 @@ TEST(NetworkDotTest, NestedNetworksAreClustersAndUnreachedNodesGrey) {
   EXPECT_EQ(m[1].str().find("dashed"), std::string::npos) << m[1];
   EXPECT_NE(dot.find("FuzzyLogic"), std::string::npos);
   EXPECT_NE(dot.find("label=\"start\""), std::string::npos);
+}
+
+TEST(TrainingTimeTest, QuickAndThesisPresetsHaveTargetsAndAMissSaysByHowMuch) {
+  EXPECT_EQ(cgnp::report::TrainingTimeTarget("quick"), 600);
+  EXPECT_EQ(cgnp::report::TrainingTimeTarget("thesis"), 3600);
+  EXPECT_EQ(cgnp::report::TrainingTimeTarget("tiny"), 0);
+  EXPECT_EQ(cgnp::report::TrainingTimeVerdict(301, 600), "yes (4 min 59 s to spare)");
+  EXPECT_EQ(cgnp::report::TrainingTimeVerdict(7200, 3600), "no: 1 h 00 min over (2.00 x)");
 }
 
 TEST(FitnessPlotTest, ReadsGenerationsAndNamesTheLineOfAnError) {

@@ -130,5 +130,33 @@ TEST_F(TrainerTest, ASeededGaStartsFromTheTemplateAndSaysWhatItWasWorth) {
   EXPECT_NE(seeded.generations, clean_.generations);   // the first individual differs
 }
 
+// A resumed run counts the time of the runs before it: the checkpoint's training_seconds,
+// or (a checkpoint from before it had them) the seconds of the generations it holds.
+TEST_F(TrainerTest, TrainingTimeCountsTheRunsAResumedRunContinues) {
+  const std::string out = In(dir_, "clean");
+  const std::string path = out + "/checkpoint.pb";
+  pb::Checkpoint checkpoint;
+  ASSERT_TRUE(checkpoint.ParseFromString(ReadFile(path)));
+  EXPECT_GT(checkpoint.training_seconds(), 0);
+  const TrainingPlan plan = LoadTrainingPlan(In(dir_, "smoke.textproto"), "", std::nullopt);
+  InProcessEvaluator evaluator(plan.definition, 2, 3, nullptr);
+  auto resumed_seconds = [&](const pb::Checkpoint& c) {
+    WriteFileAtomically(path, c.SerializeAsString());
+    Trainer(plan, evaluator, out, nullptr).Run(true);
+    return nlohmann::json::parse(ReadFile(out + "/summary.json"))["wall_seconds"].get<double>();
+  };
+
+  checkpoint.set_training_seconds(1000);
+  const double counted = resumed_seconds(checkpoint);
+  EXPECT_GE(counted, 1000);
+  EXPECT_LT(counted, 1060);
+
+  checkpoint.clear_training_seconds();
+  for (std::string& row : *checkpoint.mutable_csv_rows()) row = row.substr(0, row.rfind(',')) + ",250";
+  const double from_rows = resumed_seconds(checkpoint);
+  EXPECT_GE(from_rows, 250.0 * checkpoint.csv_rows_size());
+  EXPECT_LT(from_rows, 250.0 * checkpoint.csv_rows_size() + 60);
+}
+
 }  // namespace
 }  // namespace cgnp

@@ -23,11 +23,13 @@ for stage in pursuit rotation defending keeper keeper_thesis_conditions; do
     check "$stage/$file" test -s "$out/$stage/$file"
   done
   check "$stage finished" grep -q '"status": "done"' "$out/$stage/summary.json"
+  check "$stage says its preset" grep -q '"preset": "tiny"' "$out/$stage/summary.json"
 done
 check "keeper nests the trained pursuit network" grep -q 'TARGET_KEEPER_LINE' "$out/keeper/best.textproto"
 check "keeper nests the trained rotation network" grep -q 'TARGET_NORTH' "$out/keeper/best.textproto"
 check "pipeline report" test -s "$out/report.md"
 check "report sets ours beside the thesis" grep -q '91' "$out/report.md"
+check "no training-time target for the tiny preset" bash -c "! grep -q 'Whole pipeline' '$out/report.md'"
 
 CGNP_BIN_DIR=$bin "$root/scripts/train.sh" --preset tiny --out "$out" --domain "$domain" > "$out/second.log" 2>&1
 check "a second run trains nothing" test "$(grep -c 'already trained' "$out/second.log")" -eq 5
