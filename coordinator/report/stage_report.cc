@@ -65,7 +65,10 @@ std::string DescribeScenario(const pb::Scenario& s) {
                          "; never reset; ";
       if (k.displacement_probability() > 0)
         text += "displaced before " + Percent(k.displacement_probability(), 0) + " of the shots (" +
-                Significant(k.displacement_grace_s()) + " s to get back)";
+                Significant(k.displacement_grace_s()) + " s to get back within " +
+                Significant(k.recovery_distance_mm()) + " mm of the keeper line and " +
+                Significant(k.recovery_angle_deg()) + "\u00b0 of north; " + Significant(k.unrecovered_penalty()) +
+                " per displacement it does not get back from)";
       else
         text += "no displacements";
       text += k.goal_entry_penalty() > 0 ? ", goal-entry penalty " + Significant(k.goal_entry_penalty()) + " per second"
