@@ -174,9 +174,10 @@ void WritePipelineReport(const std::string& dir_in, std::uint64_t heldout_seed) 
       StageRunOptions options;
       options.dir = stage_dir;
       options.stage = StageName(stage);
-      e.preset = ReadStageRun(options).preset;
+      const StageRun run = ReadStageRun(options);
+      e.preset = run.preset;
       if (!HeldoutCurrent(stage_dir, heldout_seed)) {
-        e.heldout = WriteStageReport(options, heldout_seed);
+        e.heldout = WriteStageReport(run, heldout_seed);
       } else {
         e.heldout = ReadJsonFile(stage_dir + "/heldout.json");
       }
@@ -197,25 +198,22 @@ void WritePipelineReport(const std::string& dir_in, std::uint64_t heldout_seed) 
   md += "## Results\n\n";
   Table results({"stage", "ours (held-out)", "thesis", "target", "met?"});
   int met = 0, judged = 0;
+  auto judge = [&](const std::string& first_cell, const ResultRow& row) {
+    results.Row({first_cell, row.ours, row.thesis, row.target, row.met});
+    ++judged;
+    if (row.met.rfind("yes", 0) == 0) ++met;
+  };
   for (const StageEntry& e : entries) {
     if (!e.heldout) {
       results.Row({StageLink(e), e.status.empty() ? "not trained (no summary.json)" : "did not finish (status " + e.status + ")",
                    "", "", "\u2013"});
       continue;
     }
-    const ResultRow row = Results(e.stage, *e.heldout);
-    results.Row({StageLink(e) + " (`" + StageName(e.stage) + "`)", row.ours, row.thesis, row.target, row.met});
-    ++judged;
-    if (row.met.rfind("yes", 0) == 0) ++met;
+    judge(StageLink(e) + " (`" + StageName(e.stage) + "`)", Results(e.stage, *e.heldout));
   }
   const std::string preset = CommonPreset(entries);
   const bool all_done = judged == static_cast<int>(entries.size()) && entries.size() == AllStages().size();
-  if (all_done && TrainingTimeTarget(preset) > 0) {
-    const ResultRow row = TrainingTime(preset, wall);
-    results.Row({"Whole pipeline", row.ours, row.thesis, row.target, row.met});
-    ++judged;
-    if (row.met.rfind("yes", 0) == 0) ++met;
-  }
+  if (all_done && TrainingTimeTarget(preset) > 0) judge("Whole pipeline", TrainingTime(preset, wall));
   md += results.Text() + "\n";
   md += std::to_string(met) + " of " + std::to_string(judged) + " targets met. The thesis's figures come from its own "
         "simulator and shots (Sections 7.1.4, 7.2.4, 7.3.4, 7.4.4); its fitness values are training fitness.\n\n";

@@ -290,7 +290,10 @@ std::string Report(const StageRun& run, const nlohmann::json& heldout, const std
 }  // namespace
 
 nlohmann::json WriteStageReport(const StageRunOptions& options, std::uint64_t heldout_seed) {
-  const StageRun run = ReadStageRun(options);
+  return WriteStageReport(ReadStageRun(options), heldout_seed);
+}
+
+nlohmann::json WriteStageReport(const StageRun& run, std::uint64_t heldout_seed) {
   const pb::Scenario& scenario = run.plan.definition.scenario();
   if (scenario.kind_case() != ScenarioKindOf(run.stage))
     throw InputError(run.config_path + ": stage " + StageName(run.stage) + " wants a " +

@@ -23,6 +23,8 @@ namespace cgnp::report {
 // Returns heldout.json's content. Throws InputError for a folder, file or option that is
 // missing or wrong, naming it.
 nlohmann::json WriteStageReport(const StageRunOptions& options, std::uint64_t heldout_seed);
+// The same, for a stage folder already read.
+nlohmann::json WriteStageReport(const StageRun& run, std::uint64_t heldout_seed);
 
 }  // namespace cgnp::report
 
