@@ -24,6 +24,7 @@ add_library(cgnp_training STATIC
   run_outputs/checkpoint_file.cc
   run_outputs/generations_csv.cc
   run_outputs/summary.cc
+  run_outputs/seeds_file.cc
   run_state.cc
   trainer.cc
   console_progress.cc
@@ -55,6 +56,7 @@ target_link_libraries(cgnp_report PUBLIC cgnp_training cgnp_render PkgConfig::CA
 add_executable(cgnp-coordinator
   main.cc
   train_command.cc
+  seeded_training.cc
   monitor_command.cc
   report_command.cc
 )

@@ -23,6 +23,10 @@ int main(int argc, char** argv) {
   cmd->add_option("--local-workers", train.local_workers, "Also start N workers on this machine")->check(CLI::NonNegativeNumber);
   cmd->add_flag("--in-process", train.in_process, "Evaluate on threads in this process, without DDS");
   cmd->add_option("--threads", train.threads, "Threads for --in-process (default: usable cores)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--seeds", train.seeds,
+                  "Train N runs at once, GA seeds S..S+N-1 (S: --seed or the config's), on the same workers; "
+                  "OUT/seed_<S>/ each, OUT/seeds.json and a copy of the best run's outputs by training fitness")
+      ->check(CLI::Range(1, 64));
   cmd->add_flag("--resume", train.resume, "Continue the run in --out from its checkpoint");
   cmd->add_flag("--force", train.force, "Empty a non-empty --out and start over");
   cmd->add_option("--domain", train.domain, "DDS domain id (default 0)")->check(CLI::Range(0, 232))->envname("CGNP_DOMAIN");

@@ -12,6 +12,7 @@
 #include "dds_training.h"
 #include "in_process_evaluator.h"
 #include "trainer.h"
+#include "seeded_training.h"
 #include "training_config.h"
 #include "util/input_error.h"
 #include "util/thread_pool.h"
@@ -26,24 +27,6 @@ extern "C" void OnInterrupt(int) {
   std::signal(SIGINT, SIG_DFL);   // a second Ctrl-C ends the process at once
 }
 
-// A non-empty output folder is refused unless resuming (its checkpoint is then checked
-// against the config) or forced (it is emptied).
-void PrepareOutDir(const TrainOptions& o) {
-  namespace fs = std::filesystem;
-  const bool exists = fs::exists(o.out);
-  if (exists && !fs::is_directory(o.out)) throw InputError(o.out + ": --out is not a folder");
-  const bool empty = !exists || fs::is_empty(o.out);
-  if (o.resume) {
-    if (!fs::is_regular_file(o.out + "/checkpoint.pb"))
-      throw InputError(o.out + ": --resume: no checkpoint.pb to resume from");
-    return;
-  }
-  if (!empty && !o.force)
-    throw InputError(o.out + ": --out is not empty; --resume continues the run in it, --force starts over");
-  if (!empty) fs::remove_all(o.out);
-  fs::create_directories(o.out);
-}
-
 void SetUpLogging(const std::string& out_dir) {
   auto console = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
   auto file = std::make_shared<spdlog::sinks::basic_file_sink_mt>(out_dir + "/coordinator.log");
@@ -52,26 +35,49 @@ void SetUpLogging(const std::string& out_dir) {
   spdlog::set_default_logger(logger);
 }
 
+}  // namespace
+
+void PrepareOutDir(const TrainOptions& o, const std::string& resume_file) {
+  namespace fs = std::filesystem;
+  const bool exists = fs::exists(o.out);
+  if (exists && !fs::is_directory(o.out)) throw InputError(o.out + ": --out is not a folder");
+  const bool empty = !exists || fs::is_empty(o.out);
+  if (o.resume) {
+    if (!fs::is_regular_file(o.out + "/" + resume_file))
+      throw InputError(o.out + ": --resume: no " + resume_file + " to resume from");
+    return;
+  }
+  if (!empty && !o.force)
+    throw InputError(o.out + ": --out is not empty; --resume continues the run in it, --force starts over");
+  if (!empty) fs::remove_all(o.out);
+  fs::create_directories(o.out);
+}
+
+const std::atomic<bool>& CatchInterrupts() {
+  std::signal(SIGINT, OnInterrupt);
+  std::signal(SIGTERM, OnInterrupt);
+  return g_interrupted;
+}
+
 std::string ResumeCommand(const TrainOptions& o) {
   std::string cmd = "cgnp-coordinator train --config " + o.config + " --out " + o.out + " --resume";
   if (!o.preset.empty()) cmd += " --preset " + o.preset;
   if (o.seed) cmd += " --seed " + std::to_string(*o.seed);
   if (o.in_process) cmd += " --in-process";
   if (o.local_workers) cmd += " --local-workers " + std::to_string(o.local_workers);
+  if (o.seeds > 1) cmd += " --seeds " + std::to_string(o.seeds);
   return cmd;
 }
 
-}  // namespace
-
 int RunTrain(const TrainOptions& options) {
+  if (options.seeds > 1) return RunSeededTraining(options);
   TrainingPlan plan = LoadTrainingPlan(options.config, options.preset, options.seed);
   // After the config's hash: verification never changes results, so a run may be resumed with
   // or without it.
   if (options.verify_fraction) plan.config.mutable_dispatch()->set_verify_fraction(*options.verify_fraction);
-  PrepareOutDir(options);
+  PrepareOutDir(options, "checkpoint.pb");
   SetUpLogging(options.out);
-  std::signal(SIGINT, OnInterrupt);
-  std::signal(SIGTERM, OnInterrupt);
+  CatchInterrupts();
   spdlog::info("training {} (config {}, seed {}, {} genes, population {} x {} generations)", plan.config.name(),
                options.config, plan.config.seed(), plan.definition.genome_length(), plan.config.ga().population(),
                plan.config.ga().generations());

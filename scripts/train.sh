@@ -11,6 +11,10 @@
 #   ./scripts/train.sh --local-workers N    workers to start here (default: 2)
 #   ./scripts/train.sh --workers-elsewhere  start none here: use the workers on the domain
 #   ./scripts/train.sh --domain N           DDS domain (default 0)
+#   ./scripts/train.sh --seeds N            N training runs of every stage at once (GA seeds
+#                                           S..S+N-1 on the same workers); the report gives
+#                                           their spread and the next stage takes the best
+#                                           by training fitness
 #
 # CGNP_BIN_DIR=DIR uses the binaries in DIR as they are (no install, no build): the tests
 # run the pipeline this way.
@@ -27,6 +31,7 @@ out=""
 retrain=""
 local_workers=2
 domain=0
+seeds=1
 while [ $# -gt 0 ]; do
   case "$1" in
     --preset) preset=$2; shift 2 ;;
@@ -35,7 +40,8 @@ while [ $# -gt 0 ]; do
     --local-workers) local_workers=$2; shift 2 ;;
     --workers-elsewhere) local_workers=0; shift ;;
     --domain) domain=$2; shift 2 ;;
-    -h|--help) sed -n '2,20p' "$0"; exit 0 ;;
+    --seeds) seeds=$2; shift 2 ;;
+    -h|--help) sed -n '2,24p' "$0"; exit 0 ;;
     *) echo "train.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -65,10 +71,10 @@ for stage in $stages; do
     echo "== $stage: already trained ($dir; --retrain $stage to train it again)"
   else
     mode=()
-    if [ -f "$dir/checkpoint.pb" ]; then mode=(--resume); echo "== $stage: resuming from $dir/checkpoint.pb"
+    if [ -f "$dir/checkpoint.pb" ] || [ -f "$dir/seeds.json" ]; then mode=(--resume); echo "== $stage: resuming in $dir"
     else mode=(--force); echo "== $stage: training ($preset) into $dir"; fi
     "$coordinator" train --config "$config" --preset "$preset" --out "$dir" --domain "$domain" \
-      --local-workers "$local_workers" --worker-binary "$bin/cgnp-worker" "${mode[@]}"
+      --local-workers "$local_workers" --worker-binary "$bin/cgnp-worker" --seeds "$seeds" "${mode[@]}"
   fi
   "$coordinator" report --stage-dir "$dir" --stage "$stage" --config "$config" --preset "$preset"
 done

@@ -176,6 +176,48 @@ TEST_F(DistributedTrainingTest, TwoRunsShareOneDomainAndItsWorkers) {
   EXPECT_EQ(Summary(dir_ / "b")["workers_seen"], 2);
 }
 
+// --seeds N: N runs at once on the same two workers; each seed's outputs are that seed's
+// run alone, and the folder's copies are the run with the best training fitness.
+TEST_F(DistributedTrainingTest, SeedsTrainAtOnceOnSharedWorkersEachAsAlone) {
+  const std::string config = WriteConfig(dir_, "smoke");
+  const std::string out = dir_ / "seeds";
+  Process coordinator(TrainCommand(config, out, Domain(), {"--seeds", "2", "--local-workers", "2"}),
+                      dir_ / "coordinator.log");
+  ASSERT_EQ(coordinator.Wait(seconds(180)), 0) << ReadText(dir_ / "coordinator.log");
+  const nlohmann::json seeds = nlohmann::json::parse(ReadText(out + "/seeds.json"));
+  ASSERT_EQ(seeds["seeds"].size(), 2u);
+  double best = -1;
+  int chosen = 0;
+  for (int seed : {1, 2}) {
+    const std::string run = out + "/seed_" + std::to_string(seed);
+    ExpectSameOutputs(ReadOutputs(run), InProcess(config, dir_, "seed" + std::to_string(seed),
+                                                  {"--seed", std::to_string(seed)}));
+    EXPECT_EQ(Summary(run)["workers_seen"], 2);   // both runs were served by both workers
+    const double fitness = Summary(run)["best_fitness"];
+    if (fitness > best) best = fitness, chosen = seed;
+  }
+  EXPECT_EQ(seeds["chosen_seed"], chosen);
+  ExpectSameOutputs(ReadOutputs(out), ReadOutputs(out + "/seed_" + std::to_string(chosen)));
+}
+
+// An interrupted --seeds run saves every seed's checkpoint; --resume finishes each as alone.
+TEST_F(DistributedTrainingTest, InterruptedSeedsResumeAsAlone) {
+  const std::string config = WriteConfig(dir_, "smoke", 1, "reassign_bound_s: 1 no_worker_timeout_s: 60", 12);
+  Process worker(WorkerCommand(Domain()), dir_ / "w.log");
+  const std::string out = dir_ / "seeds";
+  Process first(TrainCommand(config, out, Domain(), {"--seeds", "2"}), dir_ / "first.log");
+  ASSERT_TRUE(WaitFor([&] { return GenerationsDone(out + "/seed_1") >= 1 && GenerationsDone(out + "/seed_2") >= 1; },
+                      seconds(60)));
+  first.Signal(SIGINT);
+  EXPECT_EQ(first.Wait(seconds(30)), 130);
+  EXPECT_TRUE(FileContains(dir_ / "first.log", "--seeds 2"));
+  Process resumed(TrainCommand(config, out, Domain(), {"--seeds", "2", "--resume"}), dir_ / "resumed.log");
+  ASSERT_EQ(resumed.Wait(seconds(120)), 0) << ReadText(dir_ / "resumed.log");
+  for (int seed : {1, 2})
+    ExpectSameOutputs(ReadOutputs(out + "/seed_" + std::to_string(seed)),
+                      InProcess(config, dir_, "seed" + std::to_string(seed), {"--seed", std::to_string(seed)}));
+}
+
 TEST_F(DistributedTrainingTest, WithNoWorkerTheCoordinatorGivesUpWithStatus3) {
   const std::string config = WriteConfig(dir_, "lonely", 1, "no_worker_timeout_s: 2");
   Process coordinator(TrainCommand(config, dir_ / "out", Domain()), dir_ / "coordinator.log");

@@ -118,10 +118,13 @@ std::string WriteConfig(const TempDir& dir, const std::string& name, int seed,
   return path;
 }
 
-RunOutputs InProcess(const std::string& config, const TempDir& dir, const std::string& name) {
+RunOutputs InProcess(const std::string& config, const TempDir& dir, const std::string& name,
+                     const std::vector<std::string>& extra) {
   const std::string out = dir / ("in_process_" + name);
-  Process p({CoordinatorBinary(), "train", "--config", config, "--out", out, "--in-process", "--threads", "2"},
-            dir / ("in_process_" + name + ".log"));
+  std::vector<std::string> argv = {CoordinatorBinary(), "train", "--config", config, "--out", out, "--in-process",
+                                   "--threads", "2"};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  Process p(argv, dir / ("in_process_" + name + ".log"));
   EXPECT_EQ(p.Wait(std::chrono::seconds(120)), 0);
   return ReadOutputs(out);
 }

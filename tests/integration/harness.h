@@ -66,9 +66,10 @@ std::string WriteConfig(const TempDir& dir, const std::string& name, int seed = 
                         const std::string& dispatch = "reassign_bound_s: 1 no_worker_timeout_s: 60",
                         int generations = 4, int population = 16);
 
-// The in-process run of a config (into DIR/in_process_NAME): the reference every
-// distributed run must equal.
-RunOutputs InProcess(const std::string& config, const TempDir& dir, const std::string& name);
+// The in-process run of a config (into DIR/in_process_NAME), with `extra` arguments of
+// train: the reference every distributed run must equal.
+RunOutputs InProcess(const std::string& config, const TempDir& dir, const std::string& name,
+                     const std::vector<std::string>& extra = {});
 
 // Expects two runs' outputs to be equal (and not empty).
 void ExpectSameOutputs(const RunOutputs& a, const RunOutputs& b);
