@@ -20,6 +20,9 @@ int main(int argc, char** argv) {
   cmd->add_option("--out", train.out, "Output folder")->required();
   cmd->add_option("--preset", train.preset, "A preset of the config (e.g. quick, thesis)");
   CLI::Option* seed_option = cmd->add_option("--seed", seed, "GA seed (default: the config's)");
+  std::string optimizer;
+  CLI::Option* optimizer_option = cmd->add_option(
+      "--optimizer", optimizer, "The optimizer, over the config's ga.optimizer (simple_ga, adaptive_ga, tournament_mu_plus_lambda)");
   cmd->add_option("--local-workers", train.local_workers, "Also start N workers on this machine")->check(CLI::NonNegativeNumber);
   cmd->add_flag("--in-process", train.in_process, "Evaluate on threads in this process, without DDS");
   cmd->add_option("--threads", train.threads, "Threads for --in-process (default: usable cores)")->check(CLI::NonNegativeNumber);
@@ -56,6 +59,7 @@ int main(int argc, char** argv) {
     return status == 0 ? 0 : 2;
   }
   if (seed_option->count() > 0) train.seed = seed;
+  if (optimizer_option->count() > 0) train.optimizer = optimizer;
   try {
     if (cmd->parsed()) return cgnp::RunTrain(train);
     if (rep->parsed()) return cgnp::RunReport(report);

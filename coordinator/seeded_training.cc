@@ -67,6 +67,7 @@ std::vector<std::string> ChildArguments(const TrainOptions& o, std::uint64_t see
                                    "--seed", std::to_string(seed), "--domain", std::to_string(o.domain)};
   if (!o.preset.empty()) args.insert(args.end(), {"--preset", o.preset});
   if (!o.dds_config.empty()) args.insert(args.end(), {"--dds-config", o.dds_config});
+  if (o.optimizer) args.insert(args.end(), {"--optimizer", *o.optimizer});
   if (o.verify_fraction) args.insert(args.end(), {"--verify-fraction", std::to_string(*o.verify_fraction)});
   if (o.in_process) args.insert(args.end(), {"--in-process", "--threads", std::to_string(threads_each)});
   const bool resumable = run.status != "pending" || fs::is_regular_file(JoinPath(dir, "checkpoint.pb"));
@@ -127,7 +128,7 @@ void LogSpread(const SeedsRecord& record) {
 }  // namespace
 
 int RunSeededTraining(const TrainOptions& options) {
-  const TrainingPlan plan = LoadTrainingPlan(options.config, options.preset, options.seed);   // bad input first
+  const TrainingPlan plan = LoadTrainingPlan(options.config, options.preset, options.seed, options.optimizer);   // bad input first
   std::vector<std::uint64_t> seeds;
   for (int k = 0; k < options.seeds; ++k) seeds.push_back(plan.config.seed() + static_cast<std::uint64_t>(k));
   PrepareOutDir(options, kSeedsFile);

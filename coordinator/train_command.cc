@@ -66,12 +66,13 @@ std::string ResumeCommand(const TrainOptions& o) {
   if (o.in_process) cmd += " --in-process";
   if (o.local_workers) cmd += " --local-workers " + std::to_string(o.local_workers);
   if (o.seeds > 1) cmd += " --seeds " + std::to_string(o.seeds);
+  if (o.optimizer) cmd += " --optimizer " + *o.optimizer;
   return cmd;
 }
 
 int RunTrain(const TrainOptions& options) {
   if (options.seeds > 1) return RunSeededTraining(options);
-  TrainingPlan plan = LoadTrainingPlan(options.config, options.preset, options.seed);
+  TrainingPlan plan = LoadTrainingPlan(options.config, options.preset, options.seed, options.optimizer);
   // After the config's hash: verification never changes results, so a run may be resumed with
   // or without it.
   if (options.verify_fraction) plan.config.mutable_dispatch()->set_verify_fraction(*options.verify_fraction);

@@ -252,6 +252,7 @@ RunSummary Trainer::SummaryOfRun(const std::string& status) const {
   RunSummary s;
   s.name = plan_.config.name();
   s.preset = plan_.preset;
+  s.optimizer = plan_.optimizer_override;
   s.config_path = plan_.config_path;
   s.config_content_hash = plan_.config_content_hash;
   s.status = status;

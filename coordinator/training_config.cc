@@ -78,7 +78,7 @@ std::string PresetNames(const pb::TrainingConfig& config) {
 }  // namespace
 
 TrainingPlan LoadTrainingPlan(const std::string& path, const std::string& preset_name,
-                              std::optional<std::uint64_t> seed) {
+                              std::optional<std::uint64_t> seed, const std::optional<std::string>& optimizer) {
   TrainingPlan plan;
   plan.preset = preset_name;
   pb::TrainingConfig& config = plan.config;
@@ -96,6 +96,8 @@ TrainingPlan LoadTrainingPlan(const std::string& path, const std::string& preset
   }
   config.clear_presets();
   if (seed) config.set_seed(*seed);
+  plan.optimizer_override = optimizer;
+  if (optimizer) config.mutable_ga()->set_optimizer(*optimizer);
   ResolveGa(*config.mutable_ga(), path);
   ResolveHillClimbing(*config.mutable_hill_climbing(), path);
   ResolveDispatch(*config.mutable_dispatch(), path);

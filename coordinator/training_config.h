@@ -17,14 +17,17 @@ struct TrainingPlan {
   pb::RunDefinition definition;   // run_id is set when the run starts
   std::string config_hash;        // identifies config + seed + definition, for --resume
   std::string preset;             // the preset applied ("" for none)
+  std::optional<std::string> optimizer_override;   // train --optimizer, over the config's
   std::string config_path;        // the config file, absolute: the report finds it again
   std::string config_content_hash;   // of the file's bytes (Hex64(Fnv1a64)): did it change since?
 };
 
 // Reads `path` (text format). `preset` names one of its presets ("" for none); `seed`
-// overrides the config's. Throws InputError naming the file and the place.
+// overrides the config's, `optimizer` its ga.optimizer (after the preset; part of the
+// config_hash). Throws InputError naming the file and the place.
 TrainingPlan LoadTrainingPlan(const std::string& path, const std::string& preset,
-                              std::optional<std::uint64_t> seed);
+                              std::optional<std::uint64_t> seed,
+                              const std::optional<std::string>& optimizer = std::nullopt);
 
 }  // namespace cgnp
 

@@ -97,7 +97,7 @@ StageRun ReadStageRun(const StageRunOptions& options) {
   run.config_path = config.path;
   run.preset = preset.name;
   run.derived_from = config.source == preset.source ? config.source : config.source + ", " + preset.source;
-  run.plan = LoadTrainingPlan(run.config_path, run.preset, std::nullopt);
+  run.plan = LoadTrainingPlan(run.config_path, run.preset, std::nullopt, run.summary.optimizer);
   run.networks_dir = JoinPath(DirectoryOf(run.config_path), "../networks");
 
   // Does the run fit the plan?

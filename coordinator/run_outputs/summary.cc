@@ -25,6 +25,7 @@ json Encode(const RunSummary& s) {
       {"dispatch", s.dispatch},
   };
   if (s.preset) j["preset"] = *s.preset;
+  if (s.optimizer) j["optimizer"] = *s.optimizer;
   if (s.done()) {
     j["best_fitness"] = s.best_fitness;
     j["ga_best_fitness"] = s.ga_best_fitness;
@@ -81,6 +82,7 @@ RunSummary ParseSummary(const std::string& text, const std::string& where) {
                      std::to_string(kSummarySchemaVersion) + "; use the coordinator that wrote it");
   Take(j, "name", s.name, where);
   Take(j, "preset", s.preset, where);
+  Take(j, "optimizer", s.optimizer, where);
   Take(j, "config_path", s.config_path, where);
   Take(j, "config_content_hash", s.config_content_hash, where);
   Take(j, "status", s.status, where);

@@ -29,6 +29,7 @@ struct RunSummary {
   std::optional<std::string> preset;    // "" for none; absent in summaries of old failures
   std::string config_path;              // absolute, as trained; "" before version 1
   std::string config_content_hash;      // of the config file's bytes (Hex64(Fnv1a64)); "" before 1
+  std::optional<std::string> optimizer; // train --optimizer, when it overrode the config's
   std::string status;                   // "done", "failed", "interrupted"
 
   // A finished run.
