@@ -11,6 +11,7 @@
 #include "hill_climbing.h"
 #include "run_outputs/checkpoint_file.h"
 #include "run_outputs/generations_csv.h"
+#include "run_outputs/network_files.h"
 #include "util/text_file.h"
 
 namespace cgnp {
@@ -108,6 +109,7 @@ void Trainer::StartGa() {
   search().population = Evaluated(search().optimizer->InitialPopulation(search().random, seeds));
   search().generation = 0;
   AddRow(0, search().population, Seconds(row_started_));
+  WriteNetwork(kGen0BestNetworkFile, BestOf(search().population).genome);   // before the checkpoint that implies it
   SaveCheckpoint();
   Report("ga", 0, search().population);
 }
@@ -124,7 +126,9 @@ void Trainer::RunGa() {
     SaveCheckpoint();
     Report("ga", s.generation, s.population);
   }
-  search().ga_best = search().population[RankByFitness(search().population).front()].fitness;
+  const Individual& ga_best = BestOf(search().population);
+  search().ga_best = ga_best.fitness;
+  WriteNetwork(kGaBestNetworkFile, ga_best.genome);
 }
 
 void Trainer::RunHillClimbing() {
@@ -158,8 +162,12 @@ void Trainer::RunHillClimbing() {
   }
 }
 
+const Individual& Trainer::BestOf(const std::vector<Individual>& individuals) {
+  return individuals[RankByFitness(individuals).front()];
+}
+
 Individual Trainer::Best() const {
-  Individual best = search().population[RankByFitness(search().population).front()];
+  Individual best = BestOf(search().population);
   for (const Individual& c : search().climbers)
     if (c.fitness > best.fitness) best = c;
   return best;
@@ -231,10 +239,14 @@ void Trainer::LoadCheckpoint() {
   for (const std::string& worker : state_.quarantined) evaluator_.Quarantine(worker);
 }
 
+void Trainer::WriteNetwork(const std::string& file, const Genome& genome) const {
+  const auto network = Decode(*template_, genome);
+  WriteFileAtomically(JoinPath(out_dir_, file), NetworkToText(NetworkToProto(*network, true)));
+}
+
 void Trainer::WriteOutputs(const TrainingOutcome& outcome) {
   const Individual best = Best();
-  const auto network = Decode(*template_, best.genome);
-  WriteFileAtomically(out_dir_ + "/best.textproto", NetworkToText(NetworkToProto(*network, true)));
+  WriteNetwork(kBestNetworkFile, best.genome);
   WriteGenerations(JoinPath(out_dir_, kGenerationsFile), search().rows);
   RunSummary summary = SummaryOfRun(kStatusDone);
   summary.best_fitness = outcome.best_fitness;

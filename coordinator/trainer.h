@@ -72,6 +72,9 @@ class Trainer {
   // what survives a replay is RunState's beyond its SearchState.
   void StartReplay(const std::string& why);
   Individual Best() const;
+  static const Individual& BestOf(const std::vector<Individual>& individuals);
+  // Writes the network of `genome` to out_dir/file, self-contained (run_outputs/network_files.h).
+  void WriteNetwork(const std::string& file, const Genome& genome) const;
 
   SearchState& search() { return state_.search; }
   const SearchState& search() const { return state_.search; }

@@ -12,7 +12,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cgnp/network_io.h"
 #include "in_process_evaluator.h"
+#include "run_outputs/generations_csv.h"
+#include "scenarios/evaluation.h"
 #include "training_config.h"
 #include "command_runner.h"
 #include "util/text_file.h"
@@ -176,6 +179,30 @@ TEST_P(OptimizerResumeTest, AnInterruptedRunResumesToTheUninterruptedOutputs) {
   ASSERT_TRUE(checkpoint.ParseFromString(ReadFile(In(dir_, "resumed") + "/checkpoint.pb")));
   EXPECT_EQ(checkpoint.csv_rows_size(), 2);   // generations 0 and 1
   ExpectSame(Train(dir_, "resumed", nullptr, /*resume=*/true), uninterrupted);
+}
+
+// gen0_best.textproto is written with generation 0's checkpoint (a checkpoint implies it),
+// ga_best.textproto when the GA ends; an interrupted and resumed run writes the clean run's.
+TEST_F(TrainerTest, TheBestOfGenerationZeroAndOfTheGaAreWrittenBesideBest) {
+  const std::string clean = In(dir_, "clean");
+  // Each is worth, in the training scenario, the maximum of its generations.csv row.
+  const pb::RunDefinition definition = Definition();
+  const std::vector<GenerationRow> rows = ReadGenerations(clean + "/generations.csv");
+  const int g = 4;
+  for (const auto& [name, row] : {std::pair{"gen0_best.textproto", 0}, std::pair{"ga_best.textproto", g}}) {
+    const auto network = LoadNetwork(clean + "/" + name);
+    EXPECT_DOUBLE_EQ(Evaluate(network.get(), definition.scenario(), definition.evaluation_seed()).fitness, rows[row].max)
+        << name;
+  }
+  InterruptingEvaluator interrupting(Definition(), /*interrupt_at=*/2);   // generation 1's evaluation
+  EXPECT_THROW(Train(dir_, "resumed", &interrupting), Interrupted);
+  const std::string resumed = In(dir_, "resumed");
+  ASSERT_TRUE(std::filesystem::exists(resumed + "/checkpoint.pb"));
+  ASSERT_TRUE(std::filesystem::exists(resumed + "/gen0_best.textproto"));
+  EXPECT_FALSE(std::filesystem::exists(resumed + "/ga_best.textproto"));   // the GA has not ended
+  Train(dir_, "resumed", nullptr, /*resume=*/true);
+  for (const char* name : {"gen0_best.textproto", "ga_best.textproto"})
+    EXPECT_EQ(ReadFile(resumed + "/" + name), ReadFile(clean + "/" + name)) << name;
 }
 
 // Every row of the optimizer table, so that a new optimizer is tested without a line here.

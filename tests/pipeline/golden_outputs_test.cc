@@ -9,7 +9,8 @@
 // CGNP_GOLDEN_COORDINATOR=PATH runs another build's cgnp-coordinator instead of this one's:
 // recording with the parent commit's binary pins what a refactoring must keep.
 //
-// Compared: best.textproto byte for byte; generations.csv without its `seconds` column;
+// Compared: best.textproto, gen0_best.textproto and ga_best.textproto byte for byte (the
+// latter two where recorded); generations.csv without its `seconds` column;
 // summary.json and heldout.json as JSON, every recorded key with its recorded value, except
 // the fields that measure time or the machine (wall_seconds, workers_seen, dispatch,
 // config_path). Keys the recording does not have are allowed, so that outputs may grow.
@@ -81,6 +82,7 @@ void ExpectJsonCovers(const nlohmann::json& recorded, const nlohmann::json& actu
 // The outputs of one run folder, normalised, by file name.
 struct Outputs {
   std::string best;
+  std::string gen0_best, ga_best;   // "" when the run folder has none
   std::string generations;
   nlohmann::json summary;
   nlohmann::json heldout;   // null when the run has no held-out evaluation
@@ -89,6 +91,8 @@ struct Outputs {
 Outputs ReadOutputs(const fs::path& dir) {
   Outputs o;
   o.best = ReadAll(dir / "best.textproto");
+  if (fs::exists(dir / "gen0_best.textproto")) o.gen0_best = ReadAll(dir / "gen0_best.textproto");
+  if (fs::exists(dir / "ga_best.textproto")) o.ga_best = ReadAll(dir / "ga_best.textproto");
   o.generations = WithoutSeconds(ReadAll(dir / "generations.csv"));
   o.summary = WithoutTimings(nlohmann::json::parse(ReadAll(dir / "summary.json")));
   if (fs::exists(dir / "heldout.json")) o.heldout = nlohmann::json::parse(ReadAll(dir / "heldout.json"));
@@ -98,6 +102,8 @@ Outputs ReadOutputs(const fs::path& dir) {
 void Record(const Outputs& o, const fs::path& golden) {
   fs::create_directories(golden);
   WriteAll(golden / "best.textproto", o.best);
+  if (!o.gen0_best.empty()) WriteAll(golden / "gen0_best.textproto", o.gen0_best);
+  if (!o.ga_best.empty()) WriteAll(golden / "ga_best.textproto", o.ga_best);
   WriteAll(golden / "generations.csv", o.generations);
   WriteAll(golden / "summary.json", o.summary.dump(2) + "\n");
   if (!o.heldout.is_null()) WriteAll(golden / "heldout.json", o.heldout.dump(2) + "\n");
@@ -111,6 +117,10 @@ void CheckAgainstGolden(const fs::path& dir, const std::string& name) {
   if (Recording()) return Record(actual, golden);
   ASSERT_TRUE(fs::exists(golden / "best.textproto")) << golden << ": nothing recorded (CGNP_RECORD_GOLDEN=1 records)";
   EXPECT_EQ(ReadAll(golden / "best.textproto"), actual.best) << name << "/best.textproto changed";
+  for (const auto& [file, text] : {std::pair{"gen0_best.textproto", &actual.gen0_best}, std::pair{"ga_best.textproto", &actual.ga_best}})
+    if (fs::exists(golden / file)) {
+      EXPECT_EQ(ReadAll(golden / file), *text) << name << "/" << file << " changed";
+    }
   EXPECT_EQ(ReadAll(golden / "generations.csv"), actual.generations) << name << "/generations.csv changed";
   ExpectJsonCovers(nlohmann::json::parse(ReadAll(golden / "summary.json")), actual.summary, name + "/summary.json");
   if (fs::exists(golden / "heldout.json")) {
