@@ -41,6 +41,7 @@ add_library(cgnp STATIC
   cgnp/node_types.cc
   cgnp/network_io.cc
   cgnp/thesis_xml.cc
+  cgnp/thesis_networks.cc
   cgnp/describe.cc
   cgnp/nodes/if_statement.cc
   cgnp/nodes/set_wheels.cc

@@ -23,6 +23,7 @@ add_library(cgnp_training STATIC
   in_process_evaluator.cc
   run_outputs/checkpoint_file.cc
   run_outputs/generations_csv.cc
+  run_outputs/seeds_file.cc
   run_outputs/summary.cc
   run_state.cc
   trainer.cc
@@ -45,9 +46,11 @@ add_library(cgnp_report STATIC
   report/markdown.cc
   report/network_dot.cc
   report/pipeline_report.cc
+  report/seed_summary.cc
   report/stage.cc
   report/stage_report.cc
   report/stage_run.cc
+  report/training_added.cc
 )
 target_include_directories(cgnp_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cgnp_report PUBLIC cgnp_training cgnp_render PkgConfig::CAIRO)

@@ -99,9 +99,18 @@ target_link_libraries(cgnp_coordinator_tests PRIVATE cgnp_training cgnp_test_sup
 target_compile_definitions(cgnp_coordinator_tests PRIVATE CGNP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(cgnp_coordinator_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit TIMEOUT 120)
 
+# Unit tests of the reports' figures (tests/coordinator/report mirrors coordinator/report):
+# the aggregation over training seeds and what training added; no files, no processes.
+add_executable(cgnp_report_unit_tests
+  coordinator/report/seed_summary_test.cc
+  coordinator/report/training_added_test.cc
+)
+target_link_libraries(cgnp_report_unit_tests PRIVATE cgnp_report GTest::gtest_main)
+gtest_discover_tests(cgnp_report_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit TIMEOUT 60)
+
 # Tests of `cgnp-coordinator report`: a tiny stage trained by the real coordinator, then its
 # report and the pipeline's, read back (PNG headers, SVG as XML, DOT, JSON, Markdown).
-add_executable(cgnp_coordinator_report_tests coordinator/report_test.cc)
+add_executable(cgnp_coordinator_report_tests coordinator/report_test.cc coordinator/report/ladder_report_test.cc)
 target_link_libraries(cgnp_coordinator_report_tests PRIVATE cgnp_report cgnp_test_support GTest::gtest_main
                       pugixml::pugixml)
 target_compile_definitions(cgnp_coordinator_report_tests PRIVATE

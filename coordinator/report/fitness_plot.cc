@@ -26,6 +26,7 @@ constexpr Rgb kHillClimbingShade{0.96, 0.94, 0.86};
 constexpr Rgb kBoundary{0.45, 0.3, 0.05};
 constexpr Rgb kMax{0.12, 0.31, 0.85};
 constexpr Rgb kMean{0.9, 0.45, 0.0};
+constexpr Rgb kSeedMax{0.62, 0.7, 0.92};
 
 struct Point {
   double x, y;
@@ -218,13 +219,20 @@ void DrawPlot(Painter& p, const std::vector<GenerationRow>& rows, const FitnessP
   p.Text(kLeft, 30, plot.title, 18, Anchor::kStart, true, kInk);
 
   // Domains.
-  const double g_first = rows.front().generation, g_last = rows.back().generation;
-  const double gx_lo = g_first, gx_hi = std::max(g_last, g_first + 1);
+  double g_first = rows.front().generation, g_last = rows.back().generation;
   double lo = rows.front().max, hi = rows.front().max;
   for (const GenerationRow& r : rows) {
     lo = std::min({lo, r.max, r.mean});
     hi = std::max({hi, r.max, r.mean});
   }
+  for (const std::vector<GenerationRow>& seed : plot.seed_rows)
+    for (const GenerationRow& r : seed) {
+      lo = std::min(lo, r.max);
+      hi = std::max(hi, r.max);
+      g_first = std::min<double>(g_first, r.generation);
+      g_last = std::max<double>(g_last, r.generation);
+    }
+  const double gx_lo = g_first, gx_hi = std::max(g_last, g_first + 1);
   if (hi - lo < 1e-12 * std::max(1.0, std::fabs(hi))) {
     const double pad = std::fabs(hi) > 0 ? std::fabs(hi) * 0.05 : 1;
     lo -= pad;
@@ -281,6 +289,11 @@ void DrawPlot(Painter& p, const std::vector<GenerationRow>& rows, const FitnessP
     max_points.push_back({X(r.generation), Y(r.max)});
     mean_points.push_back({X(r.generation), Y(r.mean)});
   }
+  for (const std::vector<GenerationRow>& seed : plot.seed_rows) {
+    std::vector<Point> seed_points;
+    for (const GenerationRow& r : seed) seed_points.push_back({X(r.generation), Y(r.max)});
+    p.Polyline(seed_points, kSeedMax, 1, "seed-max");
+  }
   const double dot = rows.size() <= 40 ? 3 : rows.size() <= 120 ? 2 : 0;
   p.Polyline(mean_points, kMean, 2, "mean");
   if (dot > 0) p.Dots(mean_points, kMean, dot, "mean");
@@ -297,6 +310,7 @@ void DrawPlot(Painter& p, const std::vector<GenerationRow>& rows, const FitnessP
     lx = left - 18;
   };
   if (has_hc) entry("GA | hill climbing", kBoundary, true);
+  if (!plot.seed_rows.empty()) entry("maximum per seed", kSeedMax, false);
   entry("mean", kMean, false);
   entry("maximum", kMax, false);
 }

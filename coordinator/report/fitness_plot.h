@@ -12,6 +12,9 @@ struct FitnessPlot {
   std::string title;
   int ga_generations = -1;   // G, the last GA row's generation; later rows are hill climbing
                              // (-1: every row is a GA generation)
+  // A stage trained with several seeds: each seed's rows, whose maximum is drawn thinly
+  // behind the main series (<polyline class="seed-max">, one per seed); empty for one seed.
+  std::vector<std::vector<GenerationRow>> seed_rows;
 };
 
 // The picture's size, in pixels (PNG) and px (SVG).

@@ -2,11 +2,13 @@
 #define CGNP_COORDINATOR_REPORT_HELDOUT_H_
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "proto/network.pb.h"
 #include "proto/scenario.pb.h"
 #include "report/stage.h"
 
@@ -17,17 +19,33 @@ namespace cgnp::report {
 inline constexpr std::uint64_t kDefaultHeldoutSeed = 1000003;
 inline constexpr int kHeldoutShots = 1000;
 
-// One controller of the held-out comparison: its key in heldout.json and its file.
+// The ladder of what training produced, in order: the template as written, the best of
+// generation 0, the GA's best (before hill climbing), the final network (best.textproto).
+inline constexpr const char* kLadderKeys[] = {"template", "gen0_best", "ga_best", "trained"};
+
+// One controller of the held-out comparison: its key in heldout.json and its file; the
+// template is built from `network` (the plan's network, resolved as training resolves it),
+// `path` then only names it.
 struct HeldoutController {
-  std::string key;    // "trained", "pong_keeper", "still_keeper", "fuzzy_pursuit", "appendix_b_rotation"
+  std::string key;    // a kLadderKeys entry, "pong_keeper", "still_keeper", "fuzzy_pursuit", ...
   std::string path;
+  std::optional<pb::Network> network;
 };
 
-// The trained network (`best_path`) and the references the stage is set beside, from
-// `networks_dir` (configs/networks): goal stages the Pong keeper and the still keeper,
-// Target Pursuit the genetic-fuzzy engine alone, Target Rotation the thesis's Appendix B.
-std::vector<HeldoutController> HeldoutControllers(Stage stage, const std::string& best_path,
-                                                  const std::string& networks_dir);
+// The ladder of a run folder `dir` without the template: gen0_best and ga_best when their
+// files exist (folders of older versions lack them), then trained; each key prefixed with
+// `key_prefix` ("" for the stage's own, "seed_4/" for a seed's).
+std::vector<HeldoutController> RunControllers(const std::string& dir, const std::string& key_prefix = "");
+
+// The references the stage is set beside, from `configs_dir` (configs/): goal stages the
+// Pong keeper and the still keeper, then the thesis's network in our world (Goal Defending
+// Appendix C, the keeper stages Appendix D reduced, docs/CALIBRATION.md), loaded from the
+// path cgnp-worker calibrate uses (cgnp/thesis_networks.h); Target Pursuit the
+// genetic-fuzzy engine alone, Target Rotation the thesis's Appendix B.
+std::vector<HeldoutController> ReferenceControllers(Stage stage, const std::string& configs_dir);
+
+// Whether `key` names one of the thesis's own networks (rows "thesis's network, in our world").
+bool IsThesisNetwork(const std::string& key);
 
 // The held-out scenario: the stage's resolved scenario, with kHeldoutShots shots for a
 // scenario with shots (the goal stages').
@@ -37,9 +55,26 @@ pb::Scenario HeldoutScenario(const pb::Scenario& scenario);
 // its type's heldout_metrics.
 std::vector<std::string> HeldoutMetrics(const pb::Scenario& scenario);
 
-// Evaluates every controller in `scenario` (HeldoutScenario) with `seed`, in parallel, and
-// returns {"stage", "scenario" (its type's name), "seed", its size ({"shots": 1000},
-// ScenarioType's `size`), and per controller key {"fitness", metrics...}}. Throws InputError naming a controller file that does not load.
+// The stage's main held-out figure: the save rate for goal stages (a share, shown in percent,
+// its differences in percentage points), fitness otherwise. Every main figure is better higher.
+struct MainFigure {
+  std::string metric;
+  bool rate = false;
+};
+MainFigure MainFigureOf(Stage stage);
+
+// Evaluates every controller in `scenario` (HeldoutScenario) with `seed`, on a pool of at most
+// UsableCores() threads, and returns per controller, in order, {"fitness", metrics...}.
+// Every network is loaded first: throws InputError naming a controller file that does not load.
+std::vector<nlohmann::json> EvaluateControllers(const pb::Scenario& scenario,
+                                                const std::vector<HeldoutController>& controllers, std::uint64_t seed);
+
+// heldout.json's object: {"stage", "scenario" (its type's name), "seed", its size
+// ({"shots": 1000}, ScenarioType's `size`), and per controller key its result}.
+nlohmann::json HeldoutJson(Stage stage, const pb::Scenario& scenario, std::uint64_t seed,
+                           const std::vector<HeldoutController>& controllers, const std::vector<nlohmann::json>& results);
+
+// EvaluateControllers, then HeldoutJson.
 nlohmann::json EvaluateHeldout(Stage stage, const pb::Scenario& scenario,
                                const std::vector<HeldoutController>& controllers, std::uint64_t seed);
 

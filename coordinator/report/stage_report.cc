@@ -1,18 +1,23 @@
 #include "report/stage_report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <future>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include "cgnp/describe.h"
 #include "cgnp/network_io.h"
+#include "cgnp/thesis_networks.h"
 #include "render/episode_picture.h"
 #include "render/field_picture.h"
 #include "report/heldout.h"
 #include "report/markdown.h"
 #include "report/network_dot.h"
+#include "report/seed_summary.h"
+#include "report/training_added.h"
 #include "scenarios/goal_keeper.h"
 #include "scenarios/scenario_types.h"
 #include "scenarios/shot_scenarios.h"
@@ -54,13 +59,41 @@ std::string DescribeScenario(const pb::Scenario& s) {
   return type ? type->describe(s) : "?";
 }
 
-std::string ControllerName(const std::string& key) {
-  if (key == "trained") return "trained (best.textproto)";
-  if (key == "pong_keeper") return "hand-written Pong keeper (pong_keeper.textproto)";
-  if (key == "still_keeper") return "keeper that never moves (still_keeper.textproto)";
-  if (key == "fuzzy_pursuit") return "genetic-fuzzy engine alone (fuzzy_pursuit.textproto)";
-  if (key == "appendix_b_rotation") return "the thesis's network, Appendix B (appendix_b_rotation.textproto)";
-  return key;
+// "Appendix C" for "appendix_c_defending".
+std::string AppendixName(const std::string& key) {
+  const std::string& name = ThesisNetworkOf(key).name;
+  return name.substr(0, name.find(" ("));
+}
+
+// How the report names a controller: in its table row (its file follows in brackets) and in
+// sentences.
+struct ControllerNames {
+  std::string row, in_sentences;
+};
+
+ControllerNames NamesOf(const std::string& key) {
+  static const std::map<std::string, ControllerNames> names = {
+      {"template", {"template as written", "template as written"}},
+      {"gen0_best", {"best of generation 0", "best of generation 0"}},
+      {"ga_best", {"GA best, before hill climbing", "GA best"}},
+      {"trained", {"final: trained", "final"}},
+      {"pong_keeper", {"hand-written Pong keeper", "Pong keeper"}},
+      {"still_keeper", {"keeper that never moves", "still keeper"}},
+      {"fuzzy_pursuit", {"genetic-fuzzy engine alone", "fuzzy engine alone"}}};
+  if (const auto it = names.find(key); it != names.end()) return it->second;
+  if (IsThesisNetwork(key)) return {"thesis's network, in our world: " + AppendixName(key), "thesis's " + AppendixName(key) + " in our world"};
+  return {key, key};
+}
+
+// The row label of a held-out controller whose file is `path`.
+std::string ControllerName(const std::string& key, const std::string& path) {
+  return NamesOf(key).row + " (" + fs::path(path).filename().string() + ")";
+}
+
+// A ladder row a folder of an older version cannot fill.
+std::string AbsentLadderRow(const std::string& key) {
+  return key == "gen0_best" ? "best of generation 0: no gen0_best.textproto (trained before the trainer wrote it)"
+                            : "GA best: no ga_best.textproto (trained before the trainer wrote it)";
 }
 
 double Value(const nlohmann::json& j, const std::string& key) {
@@ -84,15 +117,15 @@ std::vector<ThesisRow> ThesisRows(Stage stage) {
   const ThesisStage& thesis = ThesisOf(stage);
   switch (stage) {
     case Stage::kPursuit:
-      return {{"**thesis**: CGNP network (Section 7.1.4)", {{kFitness, "0.7394"}}},
-              {"**thesis**: genetic-fuzzy engine alone", {{kFitness, "0.6539"}}}};
+      return {{"**thesis, in its own world**: CGNP network (Section 7.1.4)", {{kFitness, "0.7394"}}},
+              {"**thesis, in its own world**: genetic-fuzzy engine alone", {{kFitness, "0.6539"}}}};
     case Stage::kRotation:
-      return {{"**thesis** (Section 7.2.4, training)", {{kFitness, "GA " + thesis.ga_best + ", hill climbing " + thesis.hc_best}}}};
+      return {{"**thesis, in its own world** (Section 7.2.4, training)", {{kFitness, "GA " + thesis.ga_best + ", hill climbing " + thesis.hc_best}}}};
     case Stage::kDefending:
     case Stage::kKeeper:
     case Stage::kKeeperThesisConditions: break;
   }
-  return {{"**thesis** (Section " + thesis.section + ")",
+  return {{"**thesis, in its own world** (Section " + thesis.section + ")",
            {{shot_metric::kSaveRate, ThesisSaveRate(stage)}, {kFitness, thesis.hc_best + " (training)"}}}};
 }
 
@@ -107,8 +140,9 @@ std::string Cell(const nlohmann::json& result, const ReportColumn& column) {
   return column.of.empty() ? text : text + " of " + Count(result, column.of);
 }
 
-// The held-out table: every controller of heldout.json in the columns of the scenario's
-// type, then the thesis's figures.
+// The held-out table: the ladder (template, gen-0 best, GA best, final; a row saying so for
+// a file an older folder lacks), then the references, in the columns of the scenario's type,
+// then the thesis's own-world figures.
 std::string HeldoutTable(Stage stage, const ScenarioType& type, const nlohmann::json& heldout,
                          const std::vector<HeldoutController>& controllers) {
   std::vector<std::string> header = {"controller"};
@@ -116,11 +150,25 @@ std::string HeldoutTable(Stage stage, const ScenarioType& type, const nlohmann::
   std::vector<bool> right(header.size(), true);   // numbers, after the controller's name
   right[0] = false;
   Table table(header, right);
-  for (const HeldoutController& c : controllers) {
-    std::vector<std::string> row = {ControllerName(c.key)};
+  auto controller_row = [&](const HeldoutController& c) {
+    std::vector<std::string> row = {ControllerName(c.key, c.path)};
     for (const ReportColumn& column : type.heldout_columns) row.push_back(Cell(heldout.at(c.key), column));
     table.Row(row);
+  };
+  auto find = [&](const std::string& key) {
+    return std::find_if(controllers.begin(), controllers.end(), [&](const HeldoutController& c) { return c.key == key; });
+  };
+  for (const char* key : kLadderKeys) {
+    if (const auto c = find(key); c != controllers.end()) {
+      controller_row(*c);
+    } else {
+      std::vector<std::string> row(header.size(), "\u2013");
+      row[0] = AbsentLadderRow(key);
+      table.Row(row);
+    }
   }
+  for (const HeldoutController& c : controllers)
+    if (std::find(std::begin(kLadderKeys), std::end(kLadderKeys), c.key) == std::end(kLadderKeys)) controller_row(c);
   for (const ThesisRow& thesis : ThesisRows(stage)) {
     std::vector<std::string> row = {thesis.label};
     for (const ReportColumn& column : type.heldout_columns) {
@@ -157,6 +205,137 @@ std::string HeldoutVerdict(Stage stage, const nlohmann::json& heldout) {
   return "On held-out robots the trained network scores " + Significant(Value(t, kFitness), 5) + " (final mean angle " +
          Fixed(Value(t, rotation_metric::kFinalAngle), 2) + "\u00b0) against " + Significant(Value(b, kFitness), 5) +
          " (" + Fixed(Value(b, rotation_metric::kFinalAngle), 2) + "\u00b0) for the thesis's Appendix B network.";
+}
+
+// The main figure's value as the tables print it: "95.4%" for a rate, "0.23841" otherwise.
+std::string FigureText(double value, const MainFigure& figure) {
+  if (!std::isfinite(value)) return "\u2013";
+  return figure.rate ? Percent(value) : Significant(value, 5);
+}
+
+// A spread of the main figure (or a difference) in its unit, unsigned: "1.2 pp", "0.00123".
+std::string SpreadText(double value, const MainFigure& figure) {
+  if (!std::isfinite(value)) return "\u2013";
+  return figure.rate ? Fixed(value * 100, 1) + " pp" : Significant(value, 3);
+}
+
+// "save rate" / "fitness", in sentences.
+std::string FigureName(const MainFigure& figure) { return figure.rate ? "save rate" : "fitness"; }
+
+// The paragraph under the held-out table: final − X on the main figure for every other
+// controller of the table.
+std::string WhatTrainingAddedText(Stage stage, const nlohmann::json& heldout,
+                                  const std::vector<HeldoutController>& controllers) {
+  const MainFigure figure = MainFigureOf(stage);
+  std::vector<std::string> keys;
+  for (const HeldoutController& c : controllers)
+    if (c.key != "trained") keys.push_back(c.key);
+  const std::vector<Gain> gains = WhatTrainingAdded(heldout, figure, keys);
+  std::string text = "**What training added** (final \u2212 X, held-out " + FigureName(figure) +
+                     (figure.rate ? ", percentage points" : "") + "):";
+  for (size_t i = 0; i < gains.size(); ++i)
+    text += std::string(i ? "; " : " ") + NamesOf(gains[i].key).in_sentences + " " + SignedDifference(gains[i].difference, figure);
+  return text + ".\n";
+}
+
+// The held-out result of `key` in `results`, by the controllers' keys; null when absent.
+const nlohmann::json* ResultOf(const std::vector<HeldoutController>& controllers,
+                               const std::vector<nlohmann::json>& results, const std::string& key) {
+  for (size_t i = 0; i < controllers.size(); ++i)
+    if (controllers[i].key == key) return &results[i];
+  return nullptr;
+}
+
+std::optional<double> MainOf(const nlohmann::json* result, const MainFigure& figure) {
+  if (!result || !result->contains(figure.metric)) return std::nullopt;
+  return result->at(figure.metric).get<double>();
+}
+
+std::string SeedKey(const SeedRun& seed) { return "seed_" + std::to_string(seed.seed) + "/"; }
+
+// heldout.json's "seeds": every seed's ladder on the held-out shots, and their aggregation.
+nlohmann::json SeedsJson(const StageRun& run, const nlohmann::json& heldout, const std::vector<HeldoutController>& controllers,
+                         const std::vector<nlohmann::json>& results) {
+  const MainFigure figure = MainFigureOf(run.stage);
+  nlohmann::json out = {{"count", run.seeds->seeds.size()},
+                        {"chosen_by", run.seeds->chosen_by},
+                        {"metric", figure.metric},
+                        {"runs", nlohmann::json::array()}};
+  out["chosen_seed"] = run.seeds->chosen_seed ? nlohmann::json(*run.seeds->chosen_seed) : nlohmann::json(nullptr);
+  std::vector<SeedFigures> figures;
+  for (const SeedRun& seed : run.seeds->seeds) {
+    nlohmann::json entry = {{"seed", seed.seed}, {"dir", seed.dir}, {"status", seed.status}};
+    if (seed.done()) {
+      entry["training_fitness"] = seed.best_fitness;
+      SeedFigures f;
+      f.seed = seed.seed;
+      f.training_fitness = seed.best_fitness;
+      for (const char* key : {"gen0_best", "ga_best", "trained"})
+        if (const nlohmann::json* r = ResultOf(controllers, results, SeedKey(seed) + key)) entry[key] = *r;
+      f.gen0_best = MainOf(ResultOf(controllers, results, SeedKey(seed) + "gen0_best"), figure);
+      f.ga_best = MainOf(ResultOf(controllers, results, SeedKey(seed) + "ga_best"), figure);
+      f.trained = MainOf(ResultOf(controllers, results, SeedKey(seed) + "trained"), figure).value_or(0);
+      figures.push_back(f);
+    }
+    out["runs"].push_back(entry);
+  }
+  const std::optional<double> template_value =
+      heldout.contains("template") ? std::optional<double>(heldout.at("template").value(figure.metric, 0.0)) : std::nullopt;
+  out.update(SeedSummaryJson(SummarizeSeeds(figures, template_value)));
+  return out;
+}
+
+// "Across N training seeds": per seed a row, mean ± sd and best, and the paired comparisons.
+std::string SeedsSection(const StageRun& run, const nlohmann::json& seeds) {
+  const MainFigure figure = MainFigureOf(run.stage);
+  auto number = [](const nlohmann::json& j, const char* key) {
+    return j.contains(key) && j.at(key).is_number() ? j.at(key).get<double>() : std::nan("");
+  };
+  auto main = [&](const nlohmann::json& entry, const char* key) {
+    return entry.contains(key) ? number(entry.at(key), figure.metric.c_str()) : std::nan("");
+  };
+  const size_t n = seeds.at("runs").size();
+  std::string md = "## Across " + std::to_string(n) + " training seeds\n\n";
+  md += "Every seed's networks (`seed_<S>/`, [seeds.json](seeds.json)) on the same held-out shots as above; held-out " +
+        FigureName(figure) + ". The stage's own files are seed " +
+        (seeds.at("chosen_seed").is_null() ? std::string("?") : std::to_string(seeds.at("chosen_seed").get<std::uint64_t>())) +
+        "'s, chosen by " + seeds.value("chosen_by", std::string("?")) + ", never by held-out results.\n\n";
+  Table table({"seed", "training fitness", "gen-0 best", "GA best", "final"}, {false, true, true, true, true});
+  std::vector<double> training;
+  for (const nlohmann::json& entry : seeds.at("runs")) {
+    const std::string seed = std::to_string(entry.at("seed").get<std::uint64_t>());
+    if (entry.value("status", std::string()) != kStatusDone) {
+      table.Row({seed, "not finished (status " + entry.value("status", std::string("?")) + ")", "", "", ""});
+      continue;
+    }
+    training.push_back(number(entry, "training_fitness"));
+    table.Row({seed, Significant(training.back(), 5), FigureText(main(entry, "gen0_best"), figure),
+               FigureText(main(entry, "ga_best"), figure), FigureText(main(entry, "trained"), figure)});
+  }
+  const Spread t = SpreadOf(training);
+  auto spread = [&](const char* key) {
+    const nlohmann::json& s = seeds.at(key);
+    return FigureText(number(s, "mean"), figure) + " \u00b1 " + SpreadText(number(s, "sd"), figure);
+  };
+  auto best = [&](const char* key) { return FigureText(number(seeds.at(key), "best"), figure); };
+  table.Row({"mean \u00b1 sd", Significant(t.mean, 5) + " \u00b1 " + (t.n > 1 ? Significant(t.sd, 3) : "\u2013"),
+             spread("gen0_best"), spread("ga_best"), spread("trained")});
+  table.Row({"best", Significant(t.best, 5), best("gen0_best"), best("ga_best"), best("trained")});
+  md += table.Text() + "\n";
+  Table paired({"comparison", "mean difference", "paired standard error", "seeds",
+                "beats by more than the paired standard error"},
+               {false, true, true, true, false});
+  for (const auto& [key, label] : {std::pair{"final_minus_gen0_best", "final \u2212 gen-0 best"},
+                                   std::pair{"final_minus_template", "final \u2212 template as written"}}) {
+    const nlohmann::json& p = seeds.at(key);
+    const double mean = number(p, "mean");
+    paired.Row({label, std::isfinite(mean) ? SignedDifference(mean, figure) : "\u2013", SpreadText(number(p, "paired_se"), figure),
+                std::to_string(p.value("n", 0)), p.value("beats", false) ? "yes" : "no"});
+  }
+  md += paired.Text() + "\n";
+  md += "sd is the sample standard deviation over seeds; the paired standard error is the sd of the per-seed "
+        "differences over \u221aN (the template is one network for every seed: only the GA seed varies).\n\n";
+  return md;
 }
 
 std::string Report(const StageRun& run, const nlohmann::json& heldout, const std::vector<HeldoutController>& controllers,
@@ -259,8 +438,11 @@ std::string Report(const StageRun& run, const nlohmann::json& heldout, const std
   md += std::to_string(heldout.value(unit, 0)) + " " + unit;
   md += " ([heldout.json](heldout.json)). " + HeldoutVerdict(run.stage, heldout) + "\n\n";
   md += HeldoutTable(run.stage, type, heldout, controllers) + "\n";
-  md += "The thesis's figures come from its own simulator and shots; ours from this platform (the fitness of the "
-        "thesis row is its training fitness).\n";
+  md += WhatTrainingAddedText(run.stage, heldout, controllers) + "\n";
+  md += "The thesis's own-world figures come from its own simulator and shots; ours from this platform (the fitness of "
+        "the thesis row is its training fitness). Rows \"thesis's network, in our world\" are the thesis's saved "
+        "networks evaluated here (docs/CALIBRATION.md).\n";
+  if (heldout.contains("seeds")) md += "\n" + SeedsSection(run, heldout.at("seeds"));
   return md;
 }
 
@@ -281,23 +463,38 @@ nlohmann::json WriteStageReport(const StageRun& run, std::uint64_t heldout_seed)
                      " trains on that evaluation seed; choose another");
 
   const std::unique_ptr<Network> network = LoadNetwork(run.best_path);
-  const std::vector<HeldoutController> controllers = HeldoutControllers(run.stage, run.best_path, run.networks_dir);
-  for (const HeldoutController& c : controllers)
+  // The ladder (the template as the plan resolved it, then the folder's networks), then the
+  // references; then every seed's ladder, on the same shots, for heldout.json's "seeds".
+  std::vector<HeldoutController> controllers = {
+      {"template", JoinPath(DirectoryOf(run.config_path), run.plan.config.network()), run.plan.definition.network()}};
+  for (auto& c : RunControllers(run.dir)) controllers.push_back(std::move(c));
+  for (auto& c : ReferenceControllers(run.stage, run.configs_dir)) {
     if (!fs::is_regular_file(c.path)) throw InputError(c.path + ": missing (a reference network of the held-out evaluation)");
+    controllers.push_back(std::move(c));
+  }
+  std::vector<HeldoutController> all = controllers;
+  if (run.seeds)
+    for (const SeedRun& seed : run.seeds->seeds)
+      if (seed.done())
+        for (auto& c : RunControllers(JoinPath(run.dir, seed.dir), SeedKey(seed))) all.push_back(std::move(c));
 
   // The held-out evaluation and the episode take the time: run them side by side.
   const pb::Scenario heldout_scenario = HeldoutScenario(scenario);
   auto heldout_future = std::async(std::launch::async, [&] {
-    return EvaluateHeldout(run.stage, heldout_scenario, controllers, heldout_seed);
+    return EvaluateControllers(heldout_scenario, all, heldout_seed);
   });
   const std::uint64_t episode_seed = run.plan.definition.evaluation_seed();
   const RecordedEpisode episode = RecordEpisode(*network, scenario, episode_seed, false, run.config_path);
-  const nlohmann::json heldout = heldout_future.get();
+  const std::vector<nlohmann::json> results = heldout_future.get();
+  nlohmann::json heldout = HeldoutJson(run.stage, heldout_scenario, heldout_seed, controllers, results);
+  if (run.seeds) heldout["seeds"] = SeedsJson(run, heldout, all, results);
 
   const ThesisStage& thesis = ThesisOf(run.stage);
   FitnessPlot plot;
   plot.title = thesis.title + ": fitness per generation (cf. thesis " + thesis.fitness_figure + ")";
   plot.ga_generations = run.ga_generations();
+  for (const std::vector<GenerationRow>& rows : run.seed_rows)
+    if (!rows.empty()) plot.seed_rows.push_back(rows);
   WriteFitnessPlots(run.dir + "/fitness.png", run.dir + "/fitness.svg", run.rows, plot);
 
   WriteFileAtomically(run.dir + "/network.dot",

@@ -11,15 +11,22 @@
 namespace cgnp::report {
 
 // Writes a stage's report into its folder, each file through a temporary file and a rename:
-//   fitness.png, fitness.svg   maximum and mean fitness per generation (generations.csv);
+//   fitness.png, fitness.svg   maximum and mean fitness per generation (generations.csv;
+//                              with seeds.json, each seed's maximum thinly behind);
 //   network.dot                the trained network (best.textproto), and network.svg when
 //                              Graphviz's dot is on PATH;
 //   episode.png                an episode of the trained network in the training scenario
 //                              with the training evaluation seed (as `cgnp-worker render`);
 //   heldout.json               the held-out evaluation on `heldout_seed` (which must differ
-//                              from the training evaluation seed): the trained network and
-//                              the stage's references, goal stages on 1000 shots;
-//   report.md                  all of it, beside the thesis's figures for the stage.
+//                              from the training evaluation seed), all on the same shots
+//                              (goal stages 1000): the ladder (template, gen0_best, ga_best,
+//                              trained; files an older folder lacks are left out), the
+//                              stage's references and the thesis's networks in our world;
+//                              with seeds.json, "seeds": every seed's ladder and their
+//                              aggregation (seed_summary.h);
+//   report.md                  all of it, beside the thesis's figures for the stage, with
+//                              what training added (training_added.h) and, with seeds, the
+//                              section "Across N training seeds".
 // Returns heldout.json's content. Throws InputError for a folder, file or option that is
 // missing or wrong, naming it.
 nlohmann::json WriteStageReport(const StageRunOptions& options, std::uint64_t heldout_seed);

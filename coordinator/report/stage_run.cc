@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "run_outputs/network_files.h"
 #include "util/hash.h"
 #include "util/input_error.h"
 #include "util/text_file.h"
@@ -79,7 +80,7 @@ StageRun ReadStageRun(const StageRunOptions& options) {
                      "; give --stage " + StageNames());
   run.stage = *stage;
 
-  run.best_path = run.dir + "/best.textproto";
+  run.best_path = JoinPath(run.dir, kBestNetworkFile);
   RequireFile(run.best_path, "the trained network");
   const std::string csv = run.dir + "/generations.csv";
   RequireFile(csv, "fitness per generation");
@@ -98,7 +99,22 @@ StageRun ReadStageRun(const StageRunOptions& options) {
   run.preset = preset.name;
   run.derived_from = config.source == preset.source ? config.source : config.source + ", " + preset.source;
   run.plan = LoadTrainingPlan(run.config_path, run.preset, std::nullopt);
-  run.networks_dir = JoinPath(DirectoryOf(run.config_path), "../networks");
+  run.configs_dir = JoinPath(DirectoryOf(run.config_path), "..");
+  run.networks_dir = JoinPath(run.configs_dir, "networks");
+
+  // Several training seeds: each finished seed's folder is an ordinary run folder.
+  const std::string seeds_path = JoinPath(run.dir, kSeedsFile);
+  if (fs::is_regular_file(seeds_path)) {
+    run.seeds = ReadSeedsFile(seeds_path);
+    for (const SeedRun& seed : run.seeds->seeds) {
+      run.seed_rows.emplace_back();
+      if (!seed.done()) continue;
+      const std::string dir = JoinPath(run.dir, seed.dir);
+      RequireFile(JoinPath(dir, kBestNetworkFile), "seed " + std::to_string(seed.seed) + "'s trained network");
+      RequireFile(JoinPath(dir, kGenerationsFile), "seed " + std::to_string(seed.seed) + "'s fitness per generation");
+      run.seed_rows.back() = ReadGenerations(JoinPath(dir, kGenerationsFile));
+    }
+  }
 
   // Does the run fit the plan?
   const std::string preset_text = run.preset.empty() ? "no preset" : "preset '" + run.preset + "'";

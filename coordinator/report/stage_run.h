@@ -7,6 +7,7 @@
 
 #include "report/fitness_plot.h"
 #include "report/stage.h"
+#include "run_outputs/seeds_file.h"
 #include "run_outputs/summary.h"
 #include "training_config.h"
 
@@ -32,13 +33,18 @@ struct StageRun {
   std::string derived_from;             // where config and preset came from, for the report
   TrainingPlan plan;                    // LoadTrainingPlan(config_path, preset, no seed)
   std::string networks_dir;             // configs/networks beside the config's folder
+  std::string configs_dir;              // the config's folder's parent (configs/)
+  std::optional<SeedsFile> seeds;       // seeds.json, when the stage was trained with --seeds N
+  // generations.csv of each seed of seeds.json, in its order; empty for a seed not done.
+  std::vector<std::vector<GenerationRow>> seed_rows;
 
   int ga_generations() const { return plan.config.ga().generations(); }
   int hc_rounds() const { return static_cast<int>(rows.size()) - ga_generations() - 1; }
 };
 
 // Reads the stage folder: summary.json (status "done"), generations.csv, best.textproto,
-// and loads the plan. Sets CGNP_STAGES to the folder's parent when it is not set (the
+// seeds.json when there is one (and each finished seed's best.textproto and
+// generations.csv), and loads the plan. Sets CGNP_STAGES to the folder's parent when it is not set (the
 // keeper templates load the earlier stages from it). Throws InputError naming the file for
 // a folder or file that is missing or wrong, a stage that cannot be told, or a config and
 // preset that are not given and not in summary.json (a summary from before config_path:

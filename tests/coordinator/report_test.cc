@@ -210,7 +210,7 @@ TEST_F(StageReportTest, ReportMdStandsBesideTheThesis) {
   const std::string md = ReadAll(File("report.md"));
   for (const char* text : {"# Goal Defending", "Figure 7.16", "Figure 7.14", "99.1%", "](fitness.png)",
                            "](episode.png)", "heldout.json", "population 6 \u00d7 1 generations", "preset `tiny`",
-                           "GA best", "local maximum", "```protobuf", "| trained (best.textproto) |"})
+                           "GA best", "local maximum", "```protobuf", "| final: trained (best.textproto) |"})
     EXPECT_NE(md.find(text), std::string::npos) << text;
   EXPECT_NE(md.find(DotOnPath() ? "](network.svg)" : "network.dot"), std::string::npos);
   EXPECT_EQ(md.find("the template as written"), std::string::npos);   // only for a GA seeded with it
@@ -330,10 +330,10 @@ TEST(FitnessPlotTest, ReadsGenerationsAndNamesTheLineOfAnError) {
   EXPECT_EQ(rows[1].max, 2.5);
   EXPECT_EQ(rows[1].mean, 1.5);
   EXPECT_EQ(rows[1].evaluations, 12u);
-  const std::string svg = cgnp::report::DrawFitnessSvg(rows, {"t", 0});
+  const std::string svg = cgnp::report::DrawFitnessSvg(rows, {"t", 0, {}});
   EXPECT_NE(svg.find("class=\"max\""), std::string::npos);
   EXPECT_NE(svg.find("hill climbing"), std::string::npos);
-  EXPECT_EQ(PngSize(cgnp::report::DrawFitnessPng(rows, {"t", -1})).first, cgnp::report::kFitnessPlotWidth);
+  EXPECT_EQ(PngSize(cgnp::report::DrawFitnessPng(rows, {"t", -1, {}})).first, cgnp::report::kFitnessPlotWidth);
 
   WriteAll(path, "generation,max,mean,min,evaluations,seconds\n0,2,1,0.5,6,0.1\n1,2.5,1.5,6,0.1\n");
   try {

@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cgnp/network_io.h"
+#include "cgnp/thesis_networks.h"
 #include "scenarios/evaluation.h"
 #include "scenarios/scenario_config.h"
 #include "util/input_error.h"
@@ -47,17 +48,17 @@ const std::vector<Case>& Cases() {
   static const std::vector<Case> cases = {
       {"fuzzy engine alone", "networks/fuzzy_pursuit.textproto", "scenarios/target_pursuit.textproto", "fitness",
        "reached_share", 0.6539, "0.6539"},
-      {"Appendix A (pursuit)", "thesis/appendix_a_target_pursuit.xml", "scenarios/target_pursuit.textproto", "fitness",
+      {ThesisNetworkOf("appendix_a_pursuit").name, ThesisNetworkOf("appendix_a_pursuit").path, "scenarios/target_pursuit.textproto", "fitness",
        "reached_share", 0.7394, "0.7394"},
-      {"Appendix B (rotation)", "thesis/appendix_b_target_rotation.xml", "scenarios/target_rotation.textproto",
+      {ThesisNetworkOf("appendix_b_rotation").name, ThesisNetworkOf("appendix_b_rotation").path, "scenarios/target_rotation.textproto",
        "fitness", "final_abs_angle_deg_mean", 12.349, "GA 12.349, HC 13.8176"},
-      {"Appendix C (defending)", "thesis/appendix_c_goal_defending.xml", "scenarios/goal_defending.textproto",
+      {ThesisNetworkOf("appendix_c_defending").name, ThesisNetworkOf("appendix_c_defending").path, "scenarios/goal_defending.textproto",
        "save_rate", "goals", 0.991, "0.991", 0.97},
-      {"Appendix D as saved", "thesis/appendix_d_goal_keeper.xml", "scenarios/goal_keeper_thesis.textproto",
+      {ThesisNetworkOf("appendix_d_as_saved").name, ThesisNetworkOf("appendix_d_as_saved").path, "scenarios/goal_keeper_thesis.textproto",
        "save_rate", "timeouts", 0.91, "0.91"},
-      {"Appendix D with targets", "networks/appendix_d_goal_keeper.textproto",
+      {ThesisNetworkOf("appendix_d_with_targets").name, ThesisNetworkOf("appendix_d_with_targets").path,
        "scenarios/goal_keeper_thesis.textproto", "save_rate", "timeouts", 0.91, "0.91"},
-      {"Appendix D reduced", "networks/appendix_d_reduced.textproto", "scenarios/goal_keeper_thesis.textproto",
+      {ThesisNetworkOf("appendix_d_reduced").name, ThesisNetworkOf("appendix_d_reduced").path, "scenarios/goal_keeper_thesis.textproto",
        "save_rate", "timeouts", 0.91, "0.91", 0.85},
   };
   return cases;

@@ -1,0 +1,56 @@
+// Unit tests of "what training added" (coordinator/report/training_added.h): final minus each
+// other controller on the stage's main held-out figure, and how the differences are printed.
+#include "report/training_added.h"
+
+#include <gtest/gtest.h>
+
+namespace {
+
+using cgnp::report::MainFigure;
+using cgnp::report::MainFigureOf;
+using cgnp::report::SignedDifference;
+using cgnp::report::Stage;
+using cgnp::report::WhatTrainingAdded;
+
+const nlohmann::json kHeldout = {
+    {"stage", "defending"},
+    {"template", {{"fitness", 0.20}, {"save_rate", 0.951}}},
+    {"gen0_best", {{"fitness", 0.21}, {"save_rate", 0.955}}},
+    {"ga_best", {{"fitness", 0.23}, {"save_rate", 0.972}}},
+    {"trained", {{"fitness", 0.24}, {"save_rate", 0.968}}},
+    {"pong_keeper", {{"fitness", 0.10}, {"save_rate", 0.990}}},
+    {"still_keeper", {{"fitness", -3.0}, {"save_rate", 0.301}}}};
+
+TEST(TrainingAddedTest, GoalStagesCompareSaveRatesAndOtherStagesFitness) {
+  EXPECT_EQ(MainFigureOf(Stage::kDefending).metric, "save_rate");
+  EXPECT_TRUE(MainFigureOf(Stage::kKeeper).rate);
+  EXPECT_EQ(MainFigureOf(Stage::kPursuit).metric, "fitness");
+  EXPECT_FALSE(MainFigureOf(Stage::kRotation).rate);
+}
+
+TEST(TrainingAddedTest, FinalMinusEachControllerInTheOrderGivenSkippingAbsentOnes) {
+  const auto gains = WhatTrainingAdded(kHeldout, MainFigureOf(Stage::kDefending),
+                                       {"template", "gen0_best", "ga_best", "absent", "pong_keeper", "still_keeper"});
+  ASSERT_EQ(gains.size(), 5u);
+  const std::vector<std::pair<std::string, double>> expected = {
+      {"template", 0.017}, {"gen0_best", 0.013}, {"ga_best", -0.004}, {"pong_keeper", -0.022}, {"still_keeper", 0.667}};
+  for (size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_EQ(gains[i].key, expected[i].first);
+    EXPECT_NEAR(gains[i].difference, expected[i].second, 1e-12) << expected[i].first;
+  }
+  const auto fitness = WhatTrainingAdded(kHeldout, MainFigureOf(Stage::kPursuit), {"template"});
+  ASSERT_EQ(fitness.size(), 1u);
+  EXPECT_NEAR(fitness[0].difference, 0.04, 1e-12);
+  EXPECT_TRUE(WhatTrainingAdded({{"template", {{"fitness", 1}}}}, MainFigureOf(Stage::kPursuit), {"template"}).empty());
+}
+
+TEST(TrainingAddedTest, DifferencesAreSignedInPercentagePointsOrFitness) {
+  const MainFigure rate{"save_rate", true}, fitness{"fitness", false};
+  EXPECT_EQ(SignedDifference(0.017, rate), "+1.7 pp");
+  EXPECT_EQ(SignedDifference(-0.004, rate), "\u22120.4 pp");
+  EXPECT_EQ(SignedDifference(-0.0001, rate), "+0.0 pp");   // rounds to zero: no minus
+  EXPECT_EQ(SignedDifference(0.04, fitness), "+0.04");
+  EXPECT_EQ(SignedDifference(-0.001234, fitness), "\u22120.00123");
+}
+
+}  // namespace
