@@ -46,9 +46,11 @@ add_library(cgnp_report STATIC
   report/markdown.cc
   report/network_dot.cc
   report/pipeline_report.cc
+  report/seed_summary.cc
   report/stage.cc
   report/stage_report.cc
   report/stage_run.cc
+  report/training_added.cc
 )
 target_include_directories(cgnp_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cgnp_report PUBLIC cgnp_training cgnp_render PkgConfig::CAIRO)

@@ -2,11 +2,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "run_outputs/summary.h"
 #include "util/input_error.h"
 #include "util/json_text.h"
 #include "util/text_file.h"
 
 namespace cgnp {
+
+bool SeedRun::done() const { return status == kStatusDone; }
 
 std::string SeedDirName(std::uint64_t seed) { return "seed_" + std::to_string(seed); }
 

@@ -23,6 +23,8 @@ struct SeedRun {
   std::string status;           // summary.json's status; "pending" before the run wrote one
   double best_fitness = 0;      // training fitness, for a run that is done
   double ga_best_fitness = 0;
+
+  bool done() const;
 };
 
 struct SeedsRecord {
