@@ -213,7 +213,8 @@ TEST_F(StageReportTest, ReportMdStandsBesideTheThesis) {
                            "GA best", "local maximum", "```protobuf", "| final: trained (best.textproto) |"})
     EXPECT_NE(md.find(text), std::string::npos) << text;
   EXPECT_NE(md.find(DotOnPath() ? "](network.svg)" : "network.dot"), std::string::npos);
-  EXPECT_EQ(md.find("the template as written"), std::string::npos);   // only for a GA seeded with it
+  // Defending's GA is seeded with its template: the training table gives its fitness.
+  EXPECT_NE(md.find("the template as written (first individual)"), std::string::npos);
   // The network as text: best.textproto whole.
   EXPECT_NE(md.find(ReadAll(File("best.textproto"))), std::string::npos);
 }
