@@ -74,6 +74,12 @@ MainFigure MainFigureOf(Stage stage) {
   return {kFitness, false};
 }
 
+std::vector<MainFigure> JudgedFiguresOf(Stage stage) {
+  std::vector<MainFigure> figures = {MainFigureOf(stage)};
+  if (figures.front().metric != kFitness) figures.push_back({kFitness, false});
+  return figures;
+}
+
 std::vector<nlohmann::json> EvaluateControllers(const pb::Scenario& scenario,
                                                 const std::vector<HeldoutController>& controllers, std::uint64_t seed) {
   // Load every network first, so that a missing file is reported before any evaluation.

@@ -63,6 +63,11 @@ struct MainFigure {
 };
 MainFigure MainFigureOf(Stage stage);
 
+// The figures the seed comparisons are judged on: the main one, then, for goal stages, the
+// fitness too (the objective training maximises: a template that already saves every shot
+// can only be beaten there).
+std::vector<MainFigure> JudgedFiguresOf(Stage stage);
+
 // Evaluates every controller in `scenario` (HeldoutScenario) with `seed`, on a pool of at most
 // UsableCores() threads, and returns per controller, in order, {"fitness", metrics...}.
 // Every network is loaded first: throws InputError naming a controller file that does not load.

@@ -262,26 +262,35 @@ nlohmann::json SeedsJson(const StageRun& run, const nlohmann::json& heldout, con
                         {"metric", figure.metric},
                         {"runs", nlohmann::json::array()}};
   out["chosen_seed"] = run.seeds->chosen_seed ? nlohmann::json(*run.seeds->chosen_seed) : nlohmann::json(nullptr);
-  std::vector<SeedFigures> figures;
   for (const SeedRun& seed : run.seeds->seeds) {
     nlohmann::json entry = {{"seed", seed.seed}, {"dir", seed.dir}, {"status", seed.status}};
     if (seed.done()) {
       entry["training_fitness"] = seed.best_fitness;
-      SeedFigures f;
-      f.seed = seed.seed;
-      f.training_fitness = seed.best_fitness;
       for (const char* key : {"gen0_best", "ga_best", "trained"})
         if (const nlohmann::json* r = ResultOf(controllers, results, SeedKey(seed) + key)) entry[key] = *r;
-      f.gen0_best = MainOf(ResultOf(controllers, results, SeedKey(seed) + "gen0_best"), figure);
-      f.ga_best = MainOf(ResultOf(controllers, results, SeedKey(seed) + "ga_best"), figure);
-      f.trained = MainOf(ResultOf(controllers, results, SeedKey(seed) + "trained"), figure).value_or(0);
-      figures.push_back(f);
     }
     out["runs"].push_back(entry);
   }
-  const std::optional<double> template_value =
-      heldout.contains("template") ? std::optional<double>(heldout.at("template").value(figure.metric, 0.0)) : std::nullopt;
-  out.update(SeedSummaryJson(SummarizeSeeds(figures, template_value)));
+  // The aggregation on every judged figure ("by_metric"); the main figure's also at the top.
+  out["by_metric"] = nlohmann::json::object();
+  for (const MainFigure& judged : JudgedFiguresOf(run.stage)) {
+    std::vector<SeedFigures> figures;
+    for (const SeedRun& seed : run.seeds->seeds) {
+      if (!seed.done()) continue;
+      SeedFigures f;
+      f.seed = seed.seed;
+      f.training_fitness = seed.best_fitness;
+      f.gen0_best = MainOf(ResultOf(controllers, results, SeedKey(seed) + "gen0_best"), judged);
+      f.ga_best = MainOf(ResultOf(controllers, results, SeedKey(seed) + "ga_best"), judged);
+      f.trained = MainOf(ResultOf(controllers, results, SeedKey(seed) + "trained"), judged).value_or(0);
+      figures.push_back(f);
+    }
+    const std::optional<double> template_value =
+        heldout.contains("template") ? std::optional<double>(heldout.at("template").value(judged.metric, 0.0))
+                                     : std::nullopt;
+    out["by_metric"][judged.metric] = SeedSummaryJson(SummarizeSeeds(figures, template_value));
+  }
+  out.update(out["by_metric"][figure.metric]);
   return out;
 }
 
@@ -325,12 +334,18 @@ std::string SeedsSection(const StageRun& run, const nlohmann::json& seeds) {
   Table paired({"comparison", "mean difference", "paired standard error", "seeds",
                 "beats by more than the paired standard error"},
                {false, true, true, true, false});
-  for (const auto& [key, label] : {std::pair{"final_minus_gen0_best", "final \u2212 gen-0 best"},
-                                   std::pair{"final_minus_template", "final \u2212 template as written"}}) {
-    const nlohmann::json& p = seeds.at(key);
-    const double mean = number(p, "mean");
-    paired.Row({label, std::isfinite(mean) ? SignedDifference(mean, figure) : "\u2013", SpreadText(number(p, "paired_se"), figure),
-                std::to_string(p.value("n", 0)), p.value("beats", false) ? "yes" : "no"});
+  for (const MainFigure& judged : JudgedFiguresOf(run.stage)) {
+    if (!seeds.contains("by_metric") || !seeds.at("by_metric").contains(judged.metric)) continue;
+    const nlohmann::json& by = seeds.at("by_metric").at(judged.metric);
+    for (const auto& [key, label] : {std::pair{"final_minus_gen0_best", "final \u2212 gen-0 best"},
+                                     std::pair{"final_minus_template", "final \u2212 template as written"}}) {
+      const nlohmann::json& p = by.at(key);
+      const double mean = number(p, "mean");
+      paired.Row({label + (" (" + FigureName(judged) + ")"),
+                  std::isfinite(mean) ? SignedDifference(mean, judged) : "\u2013",
+                  SpreadText(number(p, "paired_se"), judged), std::to_string(p.value("n", 0)),
+                  p.value("beats", false) ? "yes" : "no"});
+    }
   }
   md += paired.Text() + "\n";
   md += "sd is the sample standard deviation over seeds; the paired standard error is the sd of the per-seed "

@@ -114,7 +114,11 @@ TEST(LadderReportTest, TwoSeedsReportTheLadderInOrderWhatTrainingAddedAndTheSeed
     EXPECT_EQ(s.at(key).at("beats").get<bool>(), mean > se) << key;
   }
   EXPECT_NE(md.find("## Across 2 training seeds"), std::string::npos) << md;
-  EXPECT_NE(md.find("| final \u2212 gen-0 best |"), std::string::npos);
+  EXPECT_NE(md.find("| final \u2212 gen-0 best (save rate) |"), std::string::npos);
+  // Goal stages are judged on the fitness too: the same aggregation under by_metric.
+  const nlohmann::json& fitness = s.at("by_metric").at("fitness");
+  EXPECT_EQ(fitness.at("final_minus_template").at("n"), 2);
+  EXPECT_NE(md.find("| final \u2212 template as written (fitness) |"), std::string::npos);
   // The fitness plot draws each seed's maximum.
   const std::string svg = ReadAll(stage / "fitness.svg");
   size_t curves = 0;
