@@ -21,6 +21,9 @@ configure_file(util/build_info.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/util/b
 add_library(cgnp_util STATIC
   util/big_uint.cc
   util/text_file.cc
+  util/input_file.cc
+  util/utf8.cc
+  util/message_checks.cc
   util/random.cc
   util/text_proto.cc
   util/thread_pool.cc
@@ -62,4 +65,4 @@ add_library(cgnp_dds STATIC
   dds/messages.cc
 )
 target_include_directories(cgnp_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cgnp_dds PUBLIC cgnp_idl CycloneDDS::ddsc cgnp_util)
+target_link_libraries(cgnp_dds PUBLIC cgnp_idl CycloneDDS::ddsc cgnp_util PRIVATE pugixml::pugixml)

@@ -35,6 +35,7 @@ LocalWorkers::LocalWorkers(const std::string& binary, int count, int domain, con
     try {
       workers_.emplace_back(args, ChildOptions{.process_group = 0});
     } catch (const std::system_error& e) {
+      StopAll();   // the destructor does not run for a constructor that throws
       throw std::runtime_error(std::string(e.what()) + " (local worker " + std::to_string(i + 1) + " of " +
                                std::to_string(count) + ")");
     }
@@ -42,10 +43,13 @@ LocalWorkers::LocalWorkers(const std::string& binary, int count, int domain, con
   spdlog::info("started {} local workers ({} threads each)", count, threads);
 }
 
-LocalWorkers::~LocalWorkers() {
+LocalWorkers::~LocalWorkers() { StopAll(); }
+
+void LocalWorkers::StopAll() {
   for (ChildProcess& worker : workers_) worker.Signal(SIGTERM);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
   for (ChildProcess& worker : workers_) worker.Stop(deadline);
+  workers_.clear();
 }
 
 }  // namespace cgnp

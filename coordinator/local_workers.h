@@ -24,6 +24,9 @@ class LocalWorkers {
   static std::string DefaultBinary();
 
  private:
+  // SIGTERM to every worker started, then SIGKILL to those still there after 5 s.
+  void StopAll();
+
   std::vector<ChildProcess> workers_;
 };
 

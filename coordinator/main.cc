@@ -8,10 +8,15 @@
 #include "report_command.h"
 #include "train_command.h"
 #include "util/input_error.h"
+#include "util/flag_checks.h"
+
+using cgnp::FiniteRange;
+using cgnp::UnsignedInteger64;
 
 int main(int argc, char** argv) {
   CLI::App app{"cgnp-coordinator: trains CGNP networks over DDS"};
   app.require_subcommand(1);
+  cgnp::UseOneLineFlagErrors(app, "cgnp-coordinator");
 
   cgnp::TrainOptions train;
   std::uint64_t seed = 0;
@@ -19,10 +24,11 @@ int main(int argc, char** argv) {
   cmd->add_option("--config", train.config, "Training config (text format)")->required();
   cmd->add_option("--out", train.out, "Output folder")->required();
   cmd->add_option("--preset", train.preset, "A preset of the config (e.g. quick, thesis)");
-  CLI::Option* seed_option = cmd->add_option("--seed", seed, "GA seed (default: the config's)");
-  cmd->add_option("--local-workers", train.local_workers, "Also start N workers on this machine")->check(CLI::NonNegativeNumber);
+  CLI::Option* seed_option =
+      cmd->add_option("--seed", seed, "GA seed (default: the config's)")->check(UnsignedInteger64());
+  cmd->add_option("--local-workers", train.local_workers, "Also start N workers on this machine")->check(CLI::Range(0, 1024));
   cmd->add_flag("--in-process", train.in_process, "Evaluate on threads in this process, without DDS");
-  cmd->add_option("--threads", train.threads, "Threads for --in-process (default: usable cores)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threads", train.threads, "Threads for --in-process (default: usable cores)")->check(CLI::Range(0, 1024));
   cmd->add_option("--seeds", train.seeds,
                   "Train N runs at once, GA seeds S..S+N-1 (S: --seed or the config's), on the same workers; "
                   "OUT/seed_<S>/ each, OUT/seeds.json and a copy of the best run's outputs by training fitness")
@@ -36,13 +42,14 @@ int main(int argc, char** argv) {
                   "Share of tasks evaluated again on a second worker, 0..1; a worker caught giving a wrong "
                   "result is quarantined and the run ends as if it had never taken part (default: the "
                   "config's dispatch.verify_fraction, 0)")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(FiniteRange(0.0, 1.0));
 
   cgnp::MonitorOptions monitor;
   CLI::App* mon = app.add_subcommand("monitor", "List the runs on a DDS domain and follow them");
   mon->add_flag("--once", monitor.once, "Print what is there and exit");
   mon->add_flag("--json", monitor.json, "Print JSON");
-  mon->add_option("--timeout", monitor.timeout_s, "With --once: how long to wait for runs (s)");
+  mon->add_option("--timeout", monitor.timeout_s, "With --once: how long to wait for runs (s)")
+      ->check(FiniteRange(0, 86400));
   mon->add_option("--domain", monitor.domain, "DDS domain id (default 0)")->check(CLI::Range(0, 232))->envname("CGNP_DOMAIN");
   mon->add_option("--dds-config", monitor.dds_config, "Cyclone DDS config (default: configs/dds/loopback.xml)");
 

@@ -6,6 +6,7 @@
 #include "report/stage.h"
 #include "report/stage_report.h"
 #include "util/input_error.h"
+#include "util/flag_checks.h"
 
 namespace cgnp {
 
@@ -23,7 +24,8 @@ CLI::App* AddReportCommand(CLI::App& app, ReportOptions& options) {
       ->each([&options](const std::string&) { options.preset_given = true; });
   cmd->add_option("--heldout-seed", options.heldout_seed,
                   "Seed of the held-out evaluation, never used in training (default " +
-                      std::to_string(report::kDefaultHeldoutSeed) + ")");
+                      std::to_string(report::kDefaultHeldoutSeed) + ")")
+      ->check(UnsignedInteger64());
   return cmd;
 }
 

@@ -1,6 +1,11 @@
 #include "train_command.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <csignal>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 
@@ -9,6 +14,7 @@
 #include <spdlog/spdlog.h>
 
 #include "console_progress.h"
+#include "dds/dds_config.h"
 #include "dds_training.h"
 #include "in_process_evaluator.h"
 #include "trainer.h"
@@ -37,20 +43,39 @@ void SetUpLogging(const std::string& out_dir) {
 
 }  // namespace
 
+namespace {
+
+// Throws InputError naming --out unless a file can be created in the folder `out`.
+void CheckWritable(const std::string& out) {
+  const std::string probe = out + "/.cgnp-write-test." + std::to_string(::getpid());
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+  if (fd < 0) throw InputError(out + ": --out: cannot write in it: " + std::strerror(errno));
+  ::close(fd);
+  ::unlink(probe.c_str());
+}
+
+}  // namespace
+
 void PrepareOutDir(const TrainOptions& o, const std::string& resume_file) {
   namespace fs = std::filesystem;
-  const bool exists = fs::exists(o.out);
-  if (exists && !fs::is_directory(o.out)) throw InputError(o.out + ": --out is not a folder");
-  const bool empty = !exists || fs::is_empty(o.out);
-  if (o.resume) {
-    if (!fs::is_regular_file(o.out + "/" + resume_file))
-      throw InputError(o.out + ": --resume: no " + resume_file + " to resume from");
-    return;
+  try {
+    const bool exists = fs::exists(o.out);
+    if (exists && !fs::is_directory(o.out)) throw InputError(o.out + ": --out is not a folder");
+    const bool empty = !exists || fs::is_empty(o.out);
+    if (o.resume) {
+      if (!fs::is_regular_file(o.out + "/" + resume_file))
+        throw InputError(o.out + ": --resume: no " + resume_file + " to resume from");
+      CheckWritable(o.out);
+      return;
+    }
+    if (!empty && !o.force)
+      throw InputError(o.out + ": --out is not empty; --resume continues the run in it, --force starts over");
+    if (!empty) fs::remove_all(o.out);
+    fs::create_directories(o.out);
+  } catch (const fs::filesystem_error& e) {
+    throw InputError(o.out + ": --out: " + e.code().message());
   }
-  if (!empty && !o.force)
-    throw InputError(o.out + ": --out is not empty; --resume continues the run in it, --force starts over");
-  if (!empty) fs::remove_all(o.out);
-  fs::create_directories(o.out);
+  CheckWritable(o.out);
 }
 
 const std::atomic<bool>& CatchInterrupts() {
@@ -75,6 +100,7 @@ int RunTrain(const TrainOptions& options) {
   // After the config's hash: verification never changes results, so a run may be resumed with
   // or without it.
   if (options.verify_fraction) plan.config.mutable_dispatch()->set_verify_fraction(*options.verify_fraction);
+  if (!options.in_process && !options.dds_config.empty()) dds::CheckDdsConfigFile(options.dds_config);
   PrepareOutDir(options, "checkpoint.pb");
   SetUpLogging(options.out);
   CatchInterrupts();

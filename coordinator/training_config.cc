@@ -114,6 +114,10 @@ TrainingPlan LoadTrainingPlan(const std::string& path, const std::string& preset
   d.set_evaluation_seed(config.evaluation_seed());
   d.set_genome_length(static_cast<int>(ListGenes(*network).size()));
   Require(d.genome_length() > 0, path, "network", "the template has no optimised genes");
+  // Workers parse the definition with protobuf's binary parser and its limits: what would not
+  // reach them is refused here, naming the config, rather than failing on every worker.
+  if (pb::RunDefinition sent; !sent.ParseFromString(d.SerializeAsString()))
+    throw InputError(path + ": network: the run definition would not parse on a worker (nested too deep or too large)");
   plan.config_hash = Hex64(Fnv1a64(config.SerializeAsString() + d.SerializeAsString()));
   return plan;
 }

@@ -12,6 +12,7 @@ add_executable(cgnp_common_tests
   common/thesis_xml_test.cc
   common/example_trace_test.cc
   common/fuzzy_fast_path_test.cc
+  common/input_checks_test.cc
 )
 target_link_libraries(cgnp_common_tests PRIVATE cgnp cgnp_test_support PkgConfig::FUZZYLITE GTest::gtest_main GTest::gmock)
 target_compile_definitions(cgnp_common_tests PRIVATE CGNP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -126,6 +127,15 @@ target_compile_definitions(cgnp_integration_tests PRIVATE
   CGNP_COORDINATOR_BIN="$<TARGET_FILE:cgnp-coordinator>")
 add_dependencies(cgnp_integration_tests cgnp-worker cgnp-coordinator)
 gtest_discover_tests(cgnp_integration_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration TIMEOUT 240)
+
+# Malformed inputs of every kind given to both real binaries: exit 2 naming the file, within 5 s.
+add_executable(cgnp_malformed_input_tests integration/malformed_input_test.cc)
+target_link_libraries(cgnp_malformed_input_tests PRIVATE cgnp_test_support GTest::gtest_main)
+target_compile_definitions(cgnp_malformed_input_tests PRIVATE
+  CGNP_WORKER_BIN="$<TARGET_FILE:cgnp-worker>"
+  CGNP_COORDINATOR_BIN="$<TARGET_FILE:cgnp-coordinator>")
+add_dependencies(cgnp_malformed_input_tests cgnp-worker cgnp-coordinator)
+gtest_discover_tests(cgnp_malformed_input_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration TIMEOUT 60)
 
 # A run across hosts made as network namespaces (scripts/hosts.sh), inside namespaces of
 # the test's own; skipped, and shown as skipped, where namespaces cannot be made.

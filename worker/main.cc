@@ -14,11 +14,13 @@
 #include "cli/network_commands.h"
 #include "cli/render_command.h"
 #include "cli/serve_command.h"
+#include "util/flag_checks.h"
 #include "util/input_error.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"cgnp-worker: evaluates CGNP networks"};
   app.require_subcommand(0, 1);
+  cgnp::UseOneLineFlagErrors(app, "cgnp-worker");
   cgnp::Command chosen;
   cgnp::AddNetworkCommands(app, chosen);
   cgnp::AddEvalCommands(app, chosen);

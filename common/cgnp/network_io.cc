@@ -4,6 +4,7 @@
 
 #include "cgnp/thesis_xml.h"
 #include "util/input_error.h"
+#include "util/message_checks.h"
 #include "util/text_file.h"
 #include "util/text_proto.h"
 
@@ -75,16 +76,28 @@ pb::Network ParseNetworkText(const std::string& text, const std::string& file) {
   return proto;
 }
 
-pb::Network ReadNetworkFile(const std::string& path) {
+pb::Network ReadNetworkFile(const std::string& path, LoadBudget* budget) {
   const std::string text = ReadFile(path);
-  if (LooksLikeThesisXml(text)) return ImportThesisXml(text, path);
-  return ParseNetworkText(text, path);
+  if (budget) budget->AddBytes(text.size(), path);
+  if (!LooksLikeThesisXml(text)) return ParseNetworkText(text, path);
+  pb::Network imported = ImportThesisXml(text, path);
+  CheckMessageValues(imported, path);
+  return imported;
 }
 
-std::unique_ptr<Network> BuildNetwork(const pb::Network& proto, const BuildContext& ctx) {
+std::unique_ptr<Network> BuildNetwork(const pb::Network& proto, const BuildContext& given) {
+  LoadBudget own_budget;
+  BuildContext ctx = given;
+  if (!ctx.budget) {
+    ctx.budget = &own_budget;
+    // A network that did not come through a file parse (a run definition) gets the same value
+    // checks here; for a file they ran when it was parsed.
+    if (ctx.nesting == 0) CheckMessageValues(proto, ctx.file);
+  }
   const std::string where = ctx.file + ": " + (ctx.path.empty() ? "" : ctx.path);
   const int n = proto.nodes_size();
   if (n == 0) throw InputError(where + "nodes: a network needs at least one node");
+  ctx.budget->AddNodes(n, where + "nodes");
   if (proto.start() < 0 || proto.start() >= n)
     throw InputError(where + "start: " + std::to_string(proto.start()) +
                      " is not a node of this network (0.." + std::to_string(n - 1) + ")");
@@ -98,7 +111,10 @@ std::unique_ptr<Network> BuildNetwork(const pb::Network& proto, const BuildConte
 }
 
 std::unique_ptr<Network> LoadNetwork(const std::string& path) {
-  return BuildNetwork(ReadNetworkFile(path), BuildContext{path, "", DirectoryOf(path), 0});
+  LoadBudget budget;
+  BuildContext ctx{path, "", DirectoryOf(path), 0};
+  ctx.budget = &budget;
+  return BuildNetwork(ReadNetworkFile(path, &budget), ctx);
 }
 
 pb::Network NetworkToProto(const Network& network, bool inline_files) {

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "cgnp/network_limits.h"
 #include "cgnp/node.h"
 #include "proto/network.pb.h"
 
@@ -17,6 +18,8 @@ struct BuildContext {
   std::string path;       // the node's path in it, "nodes[2]" or "nodes[0].network.inline.nodes[1]"
   std::string base_dir;   // SubNetwork file references are relative to this
   int depth = 0;          // nesting of file references, to catch cycles
+  int nesting = 0;        // sub-networks around this one, inline or files (kMaxNetworkNesting)
+  LoadBudget* budget = nullptr;   // nodes and bytes of the whole load; null: BuildNetwork makes one
 
   // "file: path: what": the message of an InputError about this node.
   std::string Where() const { return file + ": " + path; }

@@ -13,8 +13,10 @@
 
 #include <pugixml.hpp>
 
+#include "cgnp/network_limits.h"
 #include "util/input_error.h"
 #include "util/text_file.h"
+#include "util/utf8.h"
 
 namespace cgnp {
 namespace {
@@ -26,10 +28,9 @@ constexpr std::string_view kFuzzyTag = "GNP_Robot_FuzzyLogic";
 constexpr std::string_view kConnectionPrefix = "con";
 constexpr std::string_view kBom = "\xEF\xBB\xBF";
 
-// Protobuf refuses by default to parse messages nested deeper than 100, and every level of
-// sub-network costs three (Network, Node, SubNetwork): a deeper file would import but could
+// The network nesting limit (cgnp/network_limits.h): a deeper file would import but could
 // not be sent to a worker. The limit also keeps the recursion well inside the stack.
-constexpr int kMaxNesting = 32;
+constexpr int kMaxNesting = kMaxNetworkNesting;
 
 bool IsBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
 
@@ -426,6 +427,7 @@ int Importer::ReadEnum(pugi::xml_node element, const char* name, int size,
 }  // namespace
 
 pb::Network ImportThesisXml(const std::string& xml_text, const std::string& file_name) {
+  CheckUtf8Text(xml_text, file_name);
   return Importer(xml_text, file_name).Run();
 }
 

@@ -21,7 +21,8 @@ namespace cgnp {
 // The root's own executionTime, connections and optimize flags mean nothing here and are
 // ignored. Time costs are not in the files: they stay 0, the node type's default.
 //
-// Only the file's form is checked: numbers are parsed strictly (the whole value, finite),
+// The text must be UTF-8 (util/utf8.h) and nest networks at most kMaxNetworkNesting deep
+// (cgnp/network_limits.h). Beyond that only the file's form is checked: numbers are parsed strictly (the whole value, finite),
 // enumerations and flags must take their thesis values, connections must be listed as
 // connectionNumber says and be non-negative. Whether connections point at existing nodes and
 // variable names exist is left to the network's validation.

@@ -7,10 +7,16 @@
 #include <filesystem>
 #include <vector>
 
+#include <pugixml.hpp>
+
 #include "util/input_error.h"
+#include "util/input_file.h"
+#include "util/utf8.h"
 
 namespace cgnp::dds {
 namespace {
+
+std::string g_flag_config;   // SelectDdsConfig's --dds-config, absolute
 
 std::string ExecutableDir() {
   char buffer[PATH_MAX];
@@ -29,11 +35,43 @@ std::string Use(const std::string& path, const std::string& why) {
 
 }  // namespace
 
+void CheckDdsConfigFile(const std::string& path) {
+  std::string text;
+  try {
+    text = ReadInputFile(path, std::size_t{1} << 20);
+    CheckUtf8Text(text, path);
+  } catch (const InputError& e) {
+    throw InputError(std::string(e.what()) + " (--dds-config)");
+  }
+  pugi::xml_document document;
+  const pugi::xml_parse_result result = document.load_buffer(text.data(), text.size(), pugi::parse_default,
+                                                             pugi::encoding_utf8);
+  if (!result) {
+    std::size_t line = 1, column = 1;
+    for (std::ptrdiff_t i = 0; i < result.offset && static_cast<std::size_t>(i) < text.size(); ++i) {
+      if (text[static_cast<std::size_t>(i)] == '\n') {
+        ++line;
+        column = 1;
+      } else {
+        ++column;
+      }
+    }
+    throw InputError(path + ":" + std::to_string(line) + ":" + std::to_string(column) +
+                     ": --dds-config: not well-formed XML: " + result.description());
+  }
+  const std::string root = document.document_element().name();
+  if (root != "CycloneDDS")
+    throw InputError(path + ": --dds-config: the root element is <" + root +
+                     ">, not <CycloneDDS>: not a Cyclone DDS config");
+}
+
+std::string DdsConfigFromFlag() { return g_flag_config; }
+
 std::string SelectDdsConfig(const std::string& flag_path) {
   if (!flag_path.empty()) {
-    if (!std::filesystem::is_regular_file(flag_path))
-      throw InputError(flag_path + ": --dds-config: no such file");
-    return Use(Absolute(flag_path), "--dds-config");
+    CheckDdsConfigFile(flag_path);
+    g_flag_config = Absolute(flag_path);
+    return Use(g_flag_config, "--dds-config");
   }
   if (const char* uri = std::getenv("CYCLONEDDS_URI"); uri && *uri)
     return std::string("DDS config: ") + uri + " (CYCLONEDDS_URI)";

@@ -14,8 +14,19 @@ namespace cgnp::dds {
 //      or through CGNP_CONFIG_DIR.
 // Never falls back to Cyclone's built-in default, which multicasts on every interface:
 // throws InputError when no config can be found. Returns a line for the log saying which
-// config is in use.
+// config is in use. A `flag_path` is checked first (CheckDdsConfigFile).
 std::string SelectDdsConfig(const std::string& flag_path);
+
+// Checks a --dds-config file up front, as every input is checked: a regular file of at most
+// 1 MiB (util/input_file.h), UTF-8, well-formed XML whose root element is <CycloneDDS>.
+// Throws InputError "PATH: --dds-config: what" (with LINE:COLUMN for XML errors). What
+// Cyclone itself refuses in a well-formed file surfaces when the participant is created
+// (CreateParticipant, dds/topics.h), as an InputError naming the file too.
+void CheckDdsConfigFile(const std::string& path);
+
+// The file SelectDdsConfig took from --dds-config, absolute; empty when the config came
+// from elsewhere (CYCLONEDDS_URI, the loopback default) or none was selected yet.
+std::string DdsConfigFromFlag();
 
 }  // namespace cgnp::dds
 

@@ -3,6 +3,8 @@
 #include <memory>
 
 #include "cgnp.h"
+#include "dds/dds_config.h"
+#include "util/input_error.h"
 
 namespace cgnp::dds {
 namespace {
@@ -61,8 +63,11 @@ const char* TopicName(TopicKind kind) {
 }
 
 Entity CreateParticipant(int domain) {
-  return Entity(Check(dds_create_participant(static_cast<dds_domainid_t>(domain), nullptr, nullptr),
-                      "creating the DDS participant"));
+  const dds_entity_t participant = dds_create_participant(static_cast<dds_domainid_t>(domain), nullptr, nullptr);
+  if (participant < 0 && !DdsConfigFromFlag().empty())
+    throw InputError(DdsConfigFromFlag() + ": --dds-config: Cyclone DDS cannot create a participant with this config (" +
+                     dds_strretcode(participant) + ")");
+  return Entity(Check(participant, "creating the DDS participant"));
 }
 
 Entity CreateTopic(dds_entity_t participant, TopicKind kind) {

@@ -12,7 +12,8 @@ enum class TopicKind { kRunDefinition, kTasks, kResults, kWorkerStatus, kProgres
 
 const char* TopicName(TopicKind kind);
 
-// A participant on `domain` (the DDS config was chosen by SelectDdsConfig before).
+// A participant on `domain` (the DDS config was chosen by SelectDdsConfig before). When
+// Cyclone refuses a config given by --dds-config, throws InputError naming that file.
 Entity CreateParticipant(int domain);
 
 // The topic, and readers and writers with the topic's QoS, in the default partition or in

@@ -11,17 +11,11 @@
 #include <unistd.h>
 
 #include "util/input_error.h"
+#include "util/input_file.h"
 
 namespace cgnp {
 
-std::string ReadFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open: " + std::strerror(errno));
-  std::ostringstream content;
-  content << in.rdbuf();
-  if (in.bad()) throw InputError(path + ": cannot read");
-  return content.str();
-}
+std::string ReadFile(const std::string& path) { return ReadInputFile(path); }
 
 void WriteFileAtomically(const std::string& path, const std::string& content) {
   const std::string temp = path + ".tmp." + std::to_string(::getpid());

@@ -6,7 +6,7 @@
 namespace cgnp {
 
 // Returns the whole content of `path`; throws InputError naming the file when it cannot be
-// read.
+// read. ReadInputFile (util/input_file.h): regular files only, never blocking, bounded size.
 std::string ReadFile(const std::string& path);
 
 // Writes `content` to `path` through a temporary file in the same folder and a rename, so

@@ -4,6 +4,8 @@
 #include <google/protobuf/text_format.h>
 
 #include "util/input_error.h"
+#include "util/message_checks.h"
+#include "util/utf8.h"
 
 namespace cgnp {
 namespace {
@@ -27,12 +29,15 @@ class FirstErrorCollector : public google::protobuf::io::ErrorCollector {
 }  // namespace
 
 void ParseTextProto(const std::string& text, const std::string& file, google::protobuf::Message* message) {
+  CheckUtf8Text(text, file);
   google::protobuf::TextFormat::Parser parser;
+  parser.SetRecursionLimit(kMaxMessageDepth);
   FirstErrorCollector errors(file);
   parser.RecordErrorsTo(&errors);
   if (!parser.ParseFromString(text, message))
     throw InputError(errors.message().empty() ? file + ": does not parse as " + message->GetTypeName()
                                               : errors.message());
+  CheckMessageValues(*message, file);
 }
 
 std::string ToTextProto(const google::protobuf::Message& message) {

@@ -10,7 +10,9 @@
 namespace cgnp {
 
 // Parses protobuf text format into `message`. Throws InputError with the first problem and
-// its place: "file:line:column: message". Unknown fields are errors.
+// its place: "file:line:column: message". Unknown fields are errors. The text must be UTF-8,
+// and the message passes CheckMessageValues (util/message_checks.h: nesting depth, UTF-8
+// strings, finite numbers), so that every text-format input obeys the same rules.
 void ParseTextProto(const std::string& text, const std::string& file, google::protobuf::Message* message);
 
 // Reads and parses the text-format file at `path`.

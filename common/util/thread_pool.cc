@@ -2,17 +2,31 @@
 
 #include <sched.h>
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <system_error>
 #include <fstream>
 #include <string>
 
 namespace cgnp {
 
 ThreadPool::ThreadPool(int threads) {
-  for (int i = 0; i < threads; ++i) threads_.emplace_back([this] { Work(); });
+  threads_.reserve(static_cast<std::size_t>(std::max(threads, 0)));
+  for (int i = 0; i < threads; ++i) {
+    try {
+      threads_.emplace_back([this] { Work(); });
+    } catch (const std::system_error& e) {
+      StopAndJoin();
+      throw std::runtime_error("cannot start thread " + std::to_string(i + 1) + " of " + std::to_string(threads) +
+                               ": " + e.code().message());
+    }
+  }
 }
 
-ThreadPool::~ThreadPool() {
+ThreadPool::~ThreadPool() { StopAndJoin(); }
+
+void ThreadPool::StopAndJoin() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     stopping_ = true;

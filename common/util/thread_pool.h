@@ -14,6 +14,8 @@ namespace cgnp {
 // finishes the jobs already submitted, then joins.
 class ThreadPool {
  public:
+  // Throws std::runtime_error ("cannot start thread 7 of 100000: Resource temporarily
+  // unavailable") when the system refuses a thread, after stopping the ones started.
   explicit ThreadPool(int threads);
   ~ThreadPool();
   ThreadPool(const ThreadPool&) = delete;
@@ -27,6 +29,7 @@ class ThreadPool {
 
  private:
   void Work();
+  void StopAndJoin();
 
   std::mutex mutex_;
   std::condition_variable work_available_;

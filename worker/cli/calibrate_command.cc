@@ -19,6 +19,7 @@
 #include "scenarios/evaluation.h"
 #include "scenarios/scenario_config.h"
 #include "util/input_error.h"
+#include "util/flag_checks.h"
 #include "util/text_proto.h"
 #include "util/thread_pool.h"
 
@@ -315,13 +316,13 @@ void AddCalibrateCommand(CLI::App& app, Command& chosen) {
   auto o = std::make_shared<CalibrateOptions>();
   CLI::App* cmd = app.add_subcommand("calibrate", "The thesis's networks in our scenarios beside the thesis's figures");
   cmd->add_option("--seeds", o->seeds, "Calibration seeds, A-B or A,B,... (default 5000001-5000005)");
-  cmd->add_option("--shots", o->shots, "Shots per goal scenario (default: the scenario's, 1000)")->check(CLI::PositiveNumber);
+  cmd->add_option("--shots", o->shots, "Shots per goal scenario (default: the scenario's, 1000)")->check(CLI::Range(1, 10000000));
   cmd->add_option("--platform", o->platform, "Platform override, protobuf text ('robot_acceleration_mm_s2: 100000')");
   cmd->add_option("--shot", o->shot, "Shot distribution override for the goal scenarios ('max_speed_mm_s: 700')");
   cmd->add_option("--pursuit", o->pursuit, "Target pursuit override ('time_limit_s: 30')");
   cmd->add_option("--rotation", o->rotation, "Target rotation override ('time_limit_s: 20')");
   cmd->add_option("--only", o->only, "Run only the networks whose name contains one of these, comma-separated ('fuzzy,pursuit')");
-  cmd->add_option("--threads", o->threads, "Threads (default: the usable cores)")->check(CLI::PositiveNumber);
+  cmd->add_option("--threads", o->threads, "Threads (default: the usable cores)")->check(CLI::Range(1, 1024));
   cmd->add_option("--configs", o->configs, "The configs folder (default: found near the executable)");
   cmd->add_flag("--json", o->json, "Print JSON instead of a table");
   cmd->callback([o, &chosen] { chosen = [o] { return RunCalibrate(*o); }; });

@@ -8,6 +8,7 @@
 #include "scenarios/scenario_config.h"
 #include "scenarios/scenario_types.h"
 #include "util/input_error.h"
+#include "util/flag_checks.h"
 
 namespace cgnp {
 namespace {
@@ -44,8 +45,8 @@ void AddEvalCommands(CLI::App& app, Command& chosen) {
   CLI::App* cmd = app.add_subcommand("eval", "Evaluate a network in a scenario; prints {fitness, metrics} as JSON");
   cmd->add_option("--network", eval->network, "Network file (text format or thesis XML)")->required();
   cmd->add_option("--scenario", eval->scenario, "Scenario file (configs/scenarios/*.textproto)")->required();
-  cmd->add_option("--seed", eval->seed, "Seed of the scenario's random draws (default 0)");
-  cmd->add_option("--shots", eval->shots, "Number of shots (goal scenarios only)")->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", eval->seed, "Seed of the scenario's random draws (default 0)")->check(UnsignedInteger64());
+  cmd->add_option("--shots", eval->shots, "Number of shots (goal scenarios only)")->check(CLI::Range(1, 10000000));
   cmd->callback([eval, &chosen] { chosen = [eval] { return RunEval(*eval); }; });
 }
 

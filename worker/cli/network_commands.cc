@@ -9,6 +9,7 @@
 #include "cgnp/network_io.h"
 #include "cli/genome_file.h"
 #include "util/input_error.h"
+#include "util/flag_checks.h"
 #include "util/text_file.h"
 
 namespace cgnp {
@@ -56,7 +57,7 @@ void AddNetworkCommands(CLI::App& app, Command& chosen) {
   auto trace = std::make_shared<TraceOptions>();
   CLI::App* cmd = app.add_subcommand("trace", "Print a network's execution trace as CSV");
   cmd->add_option("--network", trace->network, "Network file (text format or thesis XML)")->required();
-  cmd->add_option("--executions", trace->executions, "Number of executions")->check(CLI::PositiveNumber);
+  cmd->add_option("--executions", trace->executions, "Number of executions")->check(CLI::Range(1, 100000000));
   cmd->add_option("--set", trace->assignments, "VARIABLE=VALUE: a fixed environment value (default 0)");
   cmd->callback([trace, &chosen] { chosen = [trace] { return RunTrace(*trace); }; });
 

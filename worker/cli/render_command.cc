@@ -9,6 +9,7 @@
 #include "render/field_picture.h"
 #include "scenarios/evaluation.h"
 #include "util/input_error.h"
+#include "util/flag_checks.h"
 
 namespace cgnp {
 namespace {
@@ -45,11 +46,11 @@ void AddRenderCommand(CLI::App& app, Command& chosen) {
   cmd->add_option("--scenario", render->scenario, "Scenario file (configs/scenarios/*.textproto)")->required();
   cmd->add_option("--out", render->out, "Picture to write, FILE.svg or FILE.png (written whole or not at all)")
       ->required();
-  cmd->add_option("--seed", render->seed, "Seed of the scenario's random draws (default 0)");
+  cmd->add_option("--seed", render->seed, "Seed of the scenario's random draws (default 0)")->check(UnsignedInteger64());
   cmd->add_option("--shots", render->shots,
                   "Number of shots, evaluated and drawn (goal scenarios only; default: the scenario's, "
                   "the first 10 drawn)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 10000000));
   cmd->callback([render, &chosen] { chosen = [render] { return RunRender(*render); }; });
 }
 

@@ -160,10 +160,10 @@ void AddServeCommand(CLI::App& app, Command& chosen) {
   cmd->add_option("--worker-id", options->worker_id, "This worker's id (default: host:pid:random hex)");
   // Test-only switches: hidden from --help.
   cmd->add_option("--test-crash-after", faults->crash_after, "Die (SIGKILL) when the N-th task arrives")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(1, 1000000000))
       ->group("");
   cmd->add_option("--test-hang-after", faults->hang_after, "The N-th task's evaluation hangs forever")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(1, 1000000000))
       ->group("");
   cmd->add_flag("--test-noop-evaluation", faults->noop_evaluation, "Fitness = sum of the genome, no simulation")
       ->group("");

@@ -7,6 +7,7 @@
 
 #include "util/input_error.h"
 #include "util/text_file.h"
+#include "util/utf8.h"
 
 namespace cgnp {
 namespace {
@@ -47,6 +48,8 @@ std::unique_ptr<Node> FuzzyLogic::Build(const pb::Node& node, const BuildContext
     const std::string path = JoinPath(ctx.base_dir, proto.fll_file());
     try {
       fll = ReadFile(path);
+      CheckUtf8Text(fll, path);
+      if (ctx.budget) ctx.budget->AddBytes(fll.size(), path);
     } catch (const InputError& e) {
       throw InputError(ctx.Where() + ".fuzzy_logic.fll_file: " + e.what());
     }

@@ -12,9 +12,13 @@ namespace {
 constexpr int kMaxFileDepth = 16;
 
 Network BuildNested(const pb::SubNetwork& proto, const BuildContext& ctx) {
+  if (ctx.nesting >= kMaxNetworkNesting)
+    throw InputError(ctx.Where() + ".network: sub-networks nested more than " + std::to_string(kMaxNetworkNesting) +
+                     " deep (inline and through files), more than a run definition can carry to workers");
   if (proto.has_inline_()) {
     BuildContext inner = ctx;
     inner.path = ctx.path + ".network.inline.";
+    inner.nesting = ctx.nesting + 1;
     return *BuildNetwork(proto.inline_(), inner);
   }
   if (proto.file().empty())
@@ -23,10 +27,10 @@ Network BuildNested(const pb::SubNetwork& proto, const BuildContext& ctx) {
     throw InputError(ctx.Where() + ".network.file: more than " + std::to_string(kMaxFileDepth) +
                      " nested file references (a cycle?)");
   const std::string path = JoinPath(ctx.base_dir, ExpandEnvironment(proto.file(), ctx.Where() + ".network.file"));
-  BuildContext inner{path, "", DirectoryOf(path), ctx.depth + 1};
+  BuildContext inner{path, "", DirectoryOf(path), ctx.depth + 1, ctx.nesting + 1, ctx.budget};
   pb::Network file_proto;
   try {
-    file_proto = ReadNetworkFile(path);
+    file_proto = ReadNetworkFile(path, ctx.budget);
   } catch (const InputError& e) {
     throw InputError(ctx.Where() + ".network.file: " + e.what());
   }
