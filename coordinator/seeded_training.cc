@@ -6,6 +6,7 @@
 #include <cmath>
 #include <csignal>
 #include <filesystem>
+#include <limits>
 #include <thread>
 
 #include <spdlog/spdlog.h>
@@ -128,8 +129,12 @@ void LogSpread(const SeedsRecord& record) {
 
 int RunSeededTraining(const TrainOptions& options) {
   const TrainingPlan plan = LoadTrainingPlan(options.config, options.preset, options.seed);   // bad input first
+  const std::uint64_t first = plan.config.seed();
+  if (first > std::numeric_limits<std::uint64_t>::max() - static_cast<std::uint64_t>(options.seeds - 1))
+    throw InputError(options.config + ": --seeds " + std::to_string(options.seeds) + ": seeds " + std::to_string(first) +
+                     ".. would pass 18446744073709551615 (the largest seed)");
   std::vector<std::uint64_t> seeds;
-  for (int k = 0; k < options.seeds; ++k) seeds.push_back(plan.config.seed() + static_cast<std::uint64_t>(k));
+  for (int k = 0; k < options.seeds; ++k) seeds.push_back(first + static_cast<std::uint64_t>(k));
   PrepareOutDir(options, kSeedsFile);
   if (options.resume) CheckSameSeeds(options.out, seeds);
   const std::atomic<bool>& interrupted = CatchInterrupts();

@@ -307,6 +307,8 @@ std::vector<Case> Cases() {
       {"train_local_workers_negative", kCoordinator, {{"c.textproto", smoke}}, Train({"--local-workers", "-1"}),
        "--local-workers", {}, "17976931348623157"},
       {"train_seeds_0", kCoordinator, {{"c.textproto", smoke}}, Train({"--seeds", "0"}), "--seeds"},
+      {"train_seeds_past_the_largest_seed", kCoordinator, {{"c.textproto", smoke}},
+       Train({"--seed", "18446744073709551615", "--seeds", "2"}), "{d}/c.textproto: --seeds 2"},
       {"train_domain_999", kCoordinator, {{"c.textproto", smoke}}, Train({"--domain", "999"}), "--domain"},
       {"train_out_unwritable", kCoordinator, {{"c.textproto", smoke}},
        {"train", "--config", "{d}/c.textproto", "--out", "/proc/cgnp-malformed-input-test", "--in-process"},
