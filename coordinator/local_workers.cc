@@ -25,8 +25,15 @@ std::string LocalWorkers::DefaultBinary() {
   return (std::filesystem::path(buffer).parent_path() / "cgnp-worker").string();
 }
 
+void LocalWorkers::CheckBinary(const std::string& binary) {
+  std::error_code error;
+  if (!std::filesystem::exists(binary, error)) throw InputError(binary + ": --local-workers: no worker binary there");
+  if (!std::filesystem::is_regular_file(binary, error) || ::access(binary.c_str(), X_OK) != 0)
+    throw InputError(binary + ": --local-workers: not an executable file");
+}
+
 LocalWorkers::LocalWorkers(const std::string& binary, int count, int domain, const std::string& dds_config) {
-  if (!std::filesystem::exists(binary)) throw InputError(binary + ": --local-workers: no worker binary there");
+  CheckBinary(binary);
   const int threads = std::max(1, UsableCores() / std::max(1, count));
   for (int i = 0; i < count; ++i) {
     std::vector<std::string> args = {binary, "serve", "--threads", std::to_string(threads), "--domain",

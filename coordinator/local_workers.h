@@ -22,6 +22,9 @@ class LocalWorkers {
 
   // The binary --local-workers uses by default: cgnp-worker beside this executable.
   static std::string DefaultBinary();
+  // Throws InputError ("PATH: --local-workers: ...") unless `binary` is an executable
+  // regular file.
+  static void CheckBinary(const std::string& binary);
 
  private:
   // SIGTERM to every worker started, then SIGKILL to those still there after 5 s.

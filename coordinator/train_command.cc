@@ -17,6 +17,7 @@
 #include "dds/dds_config.h"
 #include "dds_training.h"
 #include "in_process_evaluator.h"
+#include "local_workers.h"
 #include "trainer.h"
 #include "seeded_training.h"
 #include "training_config.h"
@@ -95,12 +96,15 @@ std::string ResumeCommand(const TrainOptions& o) {
 }
 
 int RunTrain(const TrainOptions& options) {
+  // The files flags name are checked before anything starts, as the config is.
+  if (!options.in_process && !options.dds_config.empty()) dds::CheckDdsConfigFile(options.dds_config);
+  if (!options.in_process && options.local_workers > 0)
+    LocalWorkers::CheckBinary(options.worker_binary.empty() ? LocalWorkers::DefaultBinary() : options.worker_binary);
   if (options.seeds > 1) return RunSeededTraining(options);
   TrainingPlan plan = LoadTrainingPlan(options.config, options.preset, options.seed);
   // After the config's hash: verification never changes results, so a run may be resumed with
   // or without it.
   if (options.verify_fraction) plan.config.mutable_dispatch()->set_verify_fraction(*options.verify_fraction);
-  if (!options.in_process && !options.dds_config.empty()) dds::CheckDdsConfigFile(options.dds_config);
   PrepareOutDir(options, "checkpoint.pb");
   SetUpLogging(options.out);
   CatchInterrupts();

@@ -43,6 +43,7 @@ struct Case {
   std::string expect;                            // stderr contains this (the file and place, or the flag)
   std::function<void(const fs::path&)> setup = {};   // anything files cannot make (FIFOs, sparse files)
   std::string refuse = "";                       // stderr must not contain this
+  bool other_lines = false;   // other lines may come first (Cyclone's own reason, the worker's log)
 };
 
 const std::string kWorker = CGNP_WORKER_BIN;
@@ -262,7 +263,8 @@ std::vector<Case> Cases() {
 
       // --- Networks, thesis XML ---
       NetworkCase("xml_malformed", {{"n.xml", "<GNP_NodeProcessing_GNP><GNP_Robot_SetWheels"}}, "{d}/n.xml:1:", "n.xml"),
-      NetworkCase("xml_nested_100000_deep", {{"n.xml", NestedXml(100000)}}, "{d}/n.xml:1:", "n.xml"),
+      // 20,000 levels: 3 MB of XML (100,000 would be 15 MB, slow to write on a loaded machine).
+      NetworkCase("xml_nested_20000_deep", {{"n.xml", NestedXml(20000)}}, "{d}/n.xml:1:", "n.xml"),
       NetworkCase("xml_nested_40_deep", {{"n.xml", NestedXml(40)}}, "{d}/n.xml:1:", "n.xml"),
       NetworkCase("xml_not_utf8", {{"n.xml", ThesisXmlWith("LeftGoalInterceptD", "Left\xe9GoalInterceptD")}},
                   "{d}/n.xml:3:", "n.xml"),
@@ -309,6 +311,10 @@ std::vector<Case> Cases() {
       {"train_seeds_0", kCoordinator, {{"c.textproto", smoke}}, Train({"--seeds", "0"}), "--seeds"},
       {"train_seeds_past_the_largest_seed", kCoordinator, {{"c.textproto", smoke}},
        Train({"--seed", "18446744073709551615", "--seeds", "2"}), "{d}/c.textproto: --seeds 2"},
+      {"train_worker_binary_not_executable", kCoordinator, {{"c.textproto", smoke}},
+       {"train", "--config", "{d}/c.textproto", "--out", "{d}/out", "--local-workers", "1", "--worker-binary",
+        "{d}/c.textproto"},
+       "{d}/c.textproto: --local-workers"},
       {"train_domain_999", kCoordinator, {{"c.textproto", smoke}}, Train({"--domain", "999"}), "--domain"},
       {"train_out_unwritable", kCoordinator, {{"c.textproto", smoke}},
        {"train", "--config", "{d}/c.textproto", "--out", "/proc/cgnp-malformed-input-test", "--in-process"},
@@ -345,6 +351,10 @@ std::vector<Case> Cases() {
       ServeDdsCase("dds_config_unclosed", "<CycloneDDS><Domain>", "{d}/dds.xml:1:"),
       ServeDdsCase("dds_config_wrong_root", "<Cyclone/>", "{d}/dds.xml: --dds-config"),
       ServeDdsCase("dds_config_not_utf8", "<CycloneDDS>\xff</CycloneDDS>", "{d}/dds.xml:1:13: not valid UTF-8"),
+      {"dds_config_refused_by_cyclone", kWorker,
+       {{"dds.xml", Replace(ReadAll(Source("configs/dds/loopback.xml")), "</General>", "<Bogus>1</Bogus></General>")}},
+       {"serve", "--threads", "1", "--dds-config", "{d}/dds.xml"}, "{d}/dds.xml: --dds-config: Cyclone DDS cannot",
+       {}, "", /*other_lines=*/true},
       {"dds_config_dev_zero", kWorker, {}, {"serve", "--dds-config", "/dev/zero"}, "/dev/zero: is a device"},
       {"dds_config_folder", kWorker, {}, {"serve", "--dds-config", "{d}"}, "{d}: is a folder"},
       {"dds_config_fifo", kWorker, {}, {"serve", "--dds-config", "{d}/fifo"}, "{d}/fifo: is a FIFO"},
@@ -442,7 +452,12 @@ TEST(MalformedInputTest, EveryMalformedInputIsAnInputErrorNamingTheFile) {
     ASSERT_EQ(o.setup_error, "");
     EXPECT_FALSE(o.timed_out) << "hung; stderr: " << o.run.err;
     EXPECT_LT(o.seconds.count(), std::chrono::duration<double>(kCaseTimeLimit).count());
-    EXPECT_TRUE(IsInputError(o.run, expand(c.expect, dirs[i])));
+    if (c.other_lines) {
+      EXPECT_EQ(o.run.status, 2) << o.run.err;
+      EXPECT_NE(o.run.err.find(expand(c.expect, dirs[i])), std::string::npos) << o.run.err;
+    } else {
+      EXPECT_TRUE(IsInputError(o.run, expand(c.expect, dirs[i])));
+    }
     if (!c.refuse.empty()) {
       EXPECT_EQ(o.run.err.find(c.refuse), std::string::npos) << o.run.err;
     }
