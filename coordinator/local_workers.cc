@@ -25,8 +25,15 @@ std::string LocalWorkers::DefaultBinary() {
   return (std::filesystem::path(buffer).parent_path() / "cgnp-worker").string();
 }
 
+void LocalWorkers::CheckBinary(const std::string& binary) {
+  std::error_code error;
+  if (!std::filesystem::exists(binary, error)) throw InputError(binary + ": --local-workers: no worker binary there");
+  if (!std::filesystem::is_regular_file(binary, error) || ::access(binary.c_str(), X_OK) != 0)
+    throw InputError(binary + ": --local-workers: not an executable file");
+}
+
 LocalWorkers::LocalWorkers(const std::string& binary, int count, int domain, const std::string& dds_config) {
-  if (!std::filesystem::exists(binary)) throw InputError(binary + ": --local-workers: no worker binary there");
+  CheckBinary(binary);
   const int threads = std::max(1, UsableCores() / std::max(1, count));
   for (int i = 0; i < count; ++i) {
     std::vector<std::string> args = {binary, "serve", "--threads", std::to_string(threads), "--domain",
@@ -35,6 +42,7 @@ LocalWorkers::LocalWorkers(const std::string& binary, int count, int domain, con
     try {
       workers_.emplace_back(args, ChildOptions{.process_group = 0});
     } catch (const std::system_error& e) {
+      StopAll();   // the destructor does not run for a constructor that throws
       throw std::runtime_error(std::string(e.what()) + " (local worker " + std::to_string(i + 1) + " of " +
                                std::to_string(count) + ")");
     }
@@ -42,10 +50,13 @@ LocalWorkers::LocalWorkers(const std::string& binary, int count, int domain, con
   spdlog::info("started {} local workers ({} threads each)", count, threads);
 }
 
-LocalWorkers::~LocalWorkers() {
+LocalWorkers::~LocalWorkers() { StopAll(); }
+
+void LocalWorkers::StopAll() {
   for (ChildProcess& worker : workers_) worker.Signal(SIGTERM);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
   for (ChildProcess& worker : workers_) worker.Stop(deadline);
+  workers_.clear();
 }
 
 }  // namespace cgnp
