@@ -49,6 +49,7 @@ for stage in $stages; do
   config="$CGNP_ROOT/configs/stages/$stage.textproto"
   for optimizer in $optimizers; do
     dir="$out/$stage/$optimizer"
+    mkdir -p "$out/$stage"
     if [ ! -f "$dir/seeds.json" ] || ! grep -q '"chosen_seed"' "$dir/seeds.json"; then
       "$bin/cgnp-coordinator" train --config "$config" --preset "$preset" --optimizer "$optimizer" \
         --seeds "$seeds" --in-process --out "$dir" --force > "$dir.log" 2>&1 \
