@@ -57,6 +57,6 @@ for stage in $stages; do
     fi
     "$bin/cgnp-coordinator" report --stage-dir "$dir" --stage "$stage" --heldout-seed "$validation_seed" >/dev/null
     echo "== $stage, $optimizer ($seeds seeds, preset $preset, validation seed $validation_seed)"
-    grep -E '^\| (mean ± sd|best|final − ) ' "$dir/report.md" || true
+    sed -n '/^## Across/,/^sd is/p' "$dir/report.md" | grep -E '^\| (mean ± sd|best|final − )' || true
   done
 done

@@ -24,9 +24,9 @@ target_link_libraries(cgnp_dds_tests PRIVATE cgnp_dds GTest::gtest_main)
 gtest_discover_tests(cgnp_dds_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit TIMEOUT 60)
 
 # Running the project's binaries from tests.
-add_library(cgnp_test_support STATIC support/command_runner.cc)
+add_library(cgnp_test_support STATIC support/command_runner.cc support/normalised_outputs.cc)
 target_include_directories(cgnp_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(cgnp_test_support PUBLIC GTest::gtest cgnp_util)
+target_link_libraries(cgnp_test_support PUBLIC GTest::gtest cgnp_util nlohmann_json::nlohmann_json)
 target_compile_definitions(cgnp_test_support PRIVATE CGNP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Tests of the cgnp-worker command line, run as a real process.

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "normalised_outputs.h"
 #include "proto/training.pb.h"
 
 namespace cgnp::testing {
@@ -79,14 +80,9 @@ int CountInFile(const std::string& path, const std::string& needle) {
 RunOutputs ReadOutputs(const std::string& out_dir) {
   RunOutputs o;
   o.best = ReadText(out_dir + "/best.textproto");
-  std::istringstream csv(ReadText(out_dir + "/generations.csv"));
-  for (std::string line; std::getline(csv, line);) o.generations += line.substr(0, line.rfind(',')) + "\n";
+  o.generations = GenerationsWithoutSeconds(ReadText(out_dir + "/generations.csv"));
   const std::string summary = ReadText(out_dir + "/summary.json");
-  if (!summary.empty()) {
-    nlohmann::json j = nlohmann::json::parse(summary);
-    for (const char* timing : {"wall_seconds", "workers_seen", "dispatch"}) j.erase(timing);
-    o.summary = j.dump();
-  }
+  if (!summary.empty()) o.summary = SummaryWithoutTimings(nlohmann::json::parse(summary)).dump();
   return o;
 }
 

@@ -24,14 +24,17 @@
 #include <nlohmann/json.hpp>
 
 #include "command_runner.h"
+#include "normalised_outputs.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
+using cgnp::testing::GenerationsWithoutSeconds;
 using cgnp::testing::ReadAll;
 using cgnp::testing::Result;
 using cgnp::testing::Source;
+using cgnp::testing::SummaryWithoutTimings;
 using cgnp::testing::TempDir;
 using cgnp::testing::WriteAll;
 
@@ -52,18 +55,10 @@ Result Coordinator(const std::vector<std::string>& args, const fs::path& dir) {
   return ::testing::AssertionSuccess();
 }
 
-// generations.csv without its last column, `seconds`, which measures the machine.
-std::string WithoutSeconds(const std::string& csv) {
-  std::istringstream in(csv);
-  std::string out, line;
-  while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
-  return out;
-}
-
-nlohmann::json WithoutTimings(nlohmann::json document) {
-  // config_path is where the checkout is, not what the run did.
-  for (const char* key : {"wall_seconds", "workers_seen", "dispatch", "config_path"}) document.erase(key);
-  return document;
+nlohmann::json WithoutTimings(nlohmann::json summary) {
+  summary = SummaryWithoutTimings(std::move(summary));
+  summary.erase("config_path");   // where the checkout is, not what the run did
+  return summary;
 }
 
 // Every key of `recorded` is in `actual` with the same value; `where` names the file.
@@ -93,7 +88,7 @@ Outputs ReadOutputs(const fs::path& dir) {
   o.best = ReadAll(dir / "best.textproto");
   if (fs::exists(dir / "gen0_best.textproto")) o.gen0_best = ReadAll(dir / "gen0_best.textproto");
   if (fs::exists(dir / "ga_best.textproto")) o.ga_best = ReadAll(dir / "ga_best.textproto");
-  o.generations = WithoutSeconds(ReadAll(dir / "generations.csv"));
+  o.generations = GenerationsWithoutSeconds(ReadAll(dir / "generations.csv"));
   o.summary = WithoutTimings(nlohmann::json::parse(ReadAll(dir / "summary.json")));
   if (fs::exists(dir / "heldout.json")) o.heldout = nlohmann::json::parse(ReadAll(dir / "heldout.json"));
   return o;
