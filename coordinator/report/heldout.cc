@@ -61,6 +61,7 @@ pb::Scenario HeldoutScenario(const pb::Scenario& scenario) {
   pb::Scenario heldout = scenario;
   const ScenarioType* type = FindScenarioType(scenario.kind_case());
   if (type && type->set_shots) type->set_shots(heldout, kHeldoutShots);
+  if (type && type->set_episode_shots) type->set_episode_shots(heldout, kHeldoutEpisodeShots);
   return heldout;
 }
 

@@ -18,6 +18,11 @@ namespace cgnp::report {
 // stage's held-out evaluation (the thesis's 1000).
 inline constexpr std::uint64_t kDefaultHeldoutSeed = 1000003;
 inline constexpr int kHeldoutShots = 1000;
+// A keeper that is never reset plays its shots as one episode: stuck once, it misses the
+// rest, so one seed judges one start. Held out, its 1000 shots are five episodes of 200, each
+// from a start of its own (the thesis's Appendix D saves 1.0% on seed 1000003 as one episode
+// and 79.8-97.4% on the next nine seeds).
+inline constexpr int kHeldoutEpisodeShots = 200;
 
 // The ladder of what training produced, in order: the template as written, the best of
 // generation 0, the GA's best (before hill climbing), the final network (best.textproto).
@@ -48,7 +53,8 @@ std::vector<HeldoutController> ReferenceControllers(Stage stage, const std::stri
 bool IsThesisNetwork(const std::string& key);
 
 // The held-out scenario: the stage's resolved scenario, with kHeldoutShots shots for a
-// scenario with shots (the goal stages').
+// scenario with shots (the goal stages'), in episodes of kHeldoutEpisodeShots for a keeper
+// that is never reset.
 pb::Scenario HeldoutScenario(const pb::Scenario& scenario);
 
 // The metrics heldout.json keeps for a scenario, in order (fitness comes first, always):

@@ -8,9 +8,12 @@
 #include "scenarios/controller.h"
 #include "scenarios/evaluation.h"
 #include "scenarios/goal_defending.h"
+#include "scenarios/goal_keeper.h"
 #include "scenarios/scenario_config.h"
 #include "scenarios/shot_player.h"
+#include "scenarios/shot_scenarios.h"
 #include "scenarios/shots.h"
+#include "sim/geometry.h"
 #include "sim/world.h"
 #include "util/random.h"
 
@@ -178,6 +181,39 @@ TEST(ScenariosTest, OtherPursuitSeedsJitterTheStarts) {
   const Evaluation held_out = Eval("configs/thesis/appendix_a_target_pursuit.xml", scenario, 5);
   EXPECT_NE(grid.fitness, held_out.fitness);
   EXPECT_EQ(held_out.metrics.at("runs"), 480);
+}
+
+}  // namespace
+}  // namespace cgnp
+
+namespace cgnp {
+namespace {
+
+// goal_keeper.episode_shots: the keeper starts afresh every N shots. The thesis's keeper,
+// never reset, gets stuck early on seed 1000003 and misses almost every shot after; in
+// episodes of 200 shots the other four starts play on their own.
+TEST(KeeperEpisodesTest, AKeeperStuckInOneEpisodeStillPlaysTheOthers) {
+  pb::Scenario one = Scenario("goal_keeper_thesis", 1000);
+  pb::Scenario five = one;
+  five.mutable_goal_keeper()->set_episode_shots(200);
+  const std::string network = "configs/networks/appendix_d_reduced.textproto";
+  const double stuck = Eval(network, one, 1000003).Metric(shot_metric::kSaveRate);
+  const double episodes = Eval(network, five, 1000003).Metric(shot_metric::kSaveRate);
+  EXPECT_LT(stuck, 0.1);
+  EXPECT_GT(episodes, stuck + 0.5);
+  // One episode of every shot is the default.
+  pb::Scenario whole = one;
+  whole.mutable_goal_keeper()->set_episode_shots(1000);
+  EXPECT_EQ(Eval(network, whole, 1000003).fitness, Eval(network, one, 1000003).fitness);
+}
+
+TEST(KeeperEpisodesTest, EpisodeZeroStartsWhereTheKeeperAlwaysStarted) {
+  const sim::Pose first = KeeperEpisodeStart(17, 0), start = KeeperStart(17);
+  EXPECT_EQ(first.x_mm, start.x_mm);
+  EXPECT_EQ(first.heading_deg, start.heading_deg);
+  const sim::Pose second = KeeperEpisodeStart(17, 1), third = KeeperEpisodeStart(17, 2);
+  EXPECT_NE(second.x_mm, third.x_mm);
+  EXPECT_LT(second.x_mm, -sim::field::kHalfLength / 2 + 1e-9);   // in the left quarter
 }
 
 }  // namespace

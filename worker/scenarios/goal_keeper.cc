@@ -21,6 +21,7 @@ namespace {
 
 inline constexpr std::uint64_t kStartStream = 2;
 inline constexpr std::uint64_t kDisplacementStream = 3;
+inline constexpr std::uint64_t kEpisodeStartStream = 4;
 // A displaced keeper lands at least this far from the keeper line.
 constexpr double kMinDisplacement = 300;
 
@@ -44,6 +45,12 @@ sim::Pose DisplacedPose(Random& random, double line_x) {
 
 sim::Pose KeeperStart(std::uint64_t seed) {
   Random start_random(Random::Derive(seed, kStartStream));
+  return LeftQuarterPose(start_random);
+}
+
+sim::Pose KeeperEpisodeStart(std::uint64_t seed, int episode) {
+  if (episode == 0) return KeeperStart(seed);
+  Random start_random(Random::Derive(Random::Derive(seed, kEpisodeStartStream), static_cast<std::uint64_t>(episode)));
   return LeftQuarterPose(start_random);
 }
 
@@ -73,8 +80,13 @@ Evaluation RunGoalKeeper(const Network* network, const pb::Scenario& scenario, s
   const std::vector<std::optional<sim::Pose>> displaced =
       KeeperDisplacements(g, seed, sim::sensing::KeeperLineX(world.platform()));
   const std::vector<Shot> shots = DrawShots(g.shot(), g.shots(), Random::Derive(seed, kShotStream));
+  const size_t episode_shots = static_cast<size_t>(g.episode_shots());
   for (size_t k = 0; k < shots.size(); ++k) {
     const Shot& shot = shots[k];
+    if (episode_shots > 0 && k > 0 && k % episode_shots == 0) {
+      sim::PlaceRobot(world.robot(0), KeeperEpisodeStart(seed, static_cast<int>(k / episode_shots)));
+      keeper.Reset();
+    }
     if (displaced[k]) {
       sim::PlaceRobot(world.robot(0), *displaced[k]);
       ++displacements;
@@ -113,12 +125,14 @@ void Resolve(pb::Scenario& s, const Resolver& r) {
   r.Resolve(t, &T::unrecovered_penalty, &T::set_unrecovered_penalty, "goal_keeper.unrecovered_penalty", 0.0, 0.0, 1e6);
   r.Resolve(t, &T::recovery_distance_mm, &T::set_recovery_distance_mm, "goal_keeper.recovery_distance_mm", 40.0, 1.0, 1000.0);
   r.Resolve(t, &T::recovery_angle_deg, &T::set_recovery_angle_deg, "goal_keeper.recovery_angle_deg", 15.0, 0.1, 180.0);
+  r.Resolve(t, &T::episode_shots, &T::set_episode_shots, "goal_keeper.episode_shots", 0, 0, 1000000);
 }
 
 std::string Describe(const pb::Scenario& s) {
   const pb::GoalKeeper& k = s.goal_keeper();
   std::string text = "goal_keeper: " + std::to_string(k.shots()) + " shots, each " + DescribeShots(k.shot()) +
-                     "; never reset; ";
+                     (k.episode_shots() > 0 ? "; started afresh every " + std::to_string(k.episode_shots()) + " shots; "
+                                            : "; never reset; ");
   if (k.displacement_probability() > 0)
     text += "displaced before " + Percent(k.displacement_probability(), 0) + " of the shots (" +
             Significant(k.displacement_grace_s()) + " s to get back within " +
@@ -165,6 +179,9 @@ ScenarioType MakeType() {
   type.resolve = &Resolve;
   type.size = [](const pb::Scenario& s) { return ScenarioSize{shot_metric::kShots, s.goal_keeper().shots()}; };
   type.set_shots = [](pb::Scenario& s, int shots) { s.mutable_goal_keeper()->set_shots(shots); };
+  type.set_episode_shots = [](pb::Scenario& s, int shots) {
+    if (s.goal_keeper().episode_shots() == 0) s.mutable_goal_keeper()->set_episode_shots(shots);
+  };
   type.describe = &Describe;
   type.results = &Results;
   type.episode = &Episode;

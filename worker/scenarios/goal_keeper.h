@@ -24,6 +24,9 @@ inline constexpr char kMeanNorthAngle[] = "mean_north_angle_deg";
 
 // Where the keeper starts for `seed`: anywhere in the left quarter, any heading.
 sim::Pose KeeperStart(std::uint64_t seed);
+// Where episode `episode` (goal_keeper.episode_shots) starts: episode 0 at KeeperStart, the
+// others at starts of their own, drawn the same way.
+sim::Pose KeeperEpisodeStart(std::uint64_t seed, int episode);
 
 // Per shot, where the keeper is thrown before it for `seed`, or nothing: displacements
 // come with the keeper's displacement_probability, each at least 300 mm off the keeper line
