@@ -19,9 +19,11 @@
 #include "report/seed_summary.h"
 #include "report/training_added.h"
 #include "scenarios/goal_keeper.h"
+#include "scenarios/scenario_config.h"
 #include "scenarios/scenario_types.h"
 #include "scenarios/shot_scenarios.h"
 #include "scenarios/target_rotation.h"
+#include "sim/sensors.h"
 #include "util/input_error.h"
 #include "util/json_text.h"
 #include "util/text_file.h"
@@ -523,7 +525,7 @@ nlohmann::json WriteStageReport(const StageRun& run, std::uint64_t heldout_seed)
   }
 
   PictureCaption caption = EpisodeCaption(scenario, episode, StageName(run.stage) + "/best.textproto", episode_seed);
-  WriteFieldPicture(run.dir + "/episode.png", episode.trails, caption);
+  WriteFieldPicture(run.dir + "/episode.png", episode.trails, caption, sim::sensing::KeeperLineX(PlatformOf(scenario)));
 
   WriteFileAtomically(run.dir + "/heldout.json", JsonText(heldout));
   WriteFileAtomically(run.dir + "/report.md",

@@ -200,6 +200,24 @@ TEST_F(RenderTest, GoalDefendingSvgShowsTheFieldAndEveryDrawnShot) {
   EXPECT_NE(svg.title.find("save_rate"), std::string::npos) << svg.title;
 }
 
+// The dashed keeper line stands where the scenario's platform puts it: two scenarios that
+// differ only in keeper_line_mm, with a keeper that never moves (the same trails), draw
+// different pictures.
+TEST_F(RenderTest, TheKeeperLineIsDrawnWhereTheScenarioPutsIt) {
+  auto picture = [&](const std::string& line_mm) {
+    const std::string scenario = (capture_.path() / ("line" + line_mm + ".textproto")).string();
+    WriteAll(scenario, "platform { keeper_line_mm: " + line_mm + " }\ngoal_defending { shots: 2 }\n");
+    const Result run = Worker({"render", "--out", Out("line.svg"), "--network", Source("configs/networks/still_keeper.textproto"),
+                               "--scenario", scenario});
+    EXPECT_TRUE(Succeeded(run));
+    return ReadAll(Out("line.svg"));
+  };
+  const std::string near = picture("75"), far = picture("187.5");
+  EXPECT_FALSE(near.empty());
+  EXPECT_NE(near, far);
+  EXPECT_EQ(near, picture("75"));   // the same scenario draws the same picture
+}
+
 TEST_F(RenderTest, GoalDefendingDrawsTenShotsWithoutShotsOption) {
   // The scenario has 1000 shots; all are evaluated, the first ten drawn.
   const Svg svg = RenderSvg({"--network", kPongKeeper, "--scenario", kGoalDefending});

@@ -8,6 +8,8 @@
 #include "render/episode_picture.h"
 #include "render/field_picture.h"
 #include "scenarios/evaluation.h"
+#include "scenarios/scenario_config.h"
+#include "sim/sensors.h"
 #include "util/input_error.h"
 #include "util/flag_checks.h"
 
@@ -33,7 +35,7 @@ int RunRender(const RenderOptions& options) {
   std::unique_ptr<Network> network = LoadNetwork(options.network);
   const RecordedEpisode episode = RecordEpisode(*network, scenario, options.seed, options.shots > 0, options.scenario);
   const PictureCaption caption = EpisodeCaption(scenario, episode, FileName(options.network), options.seed);
-  WriteFieldPicture(options.out, episode.trails, caption);
+  WriteFieldPicture(options.out, episode.trails, caption, sim::sensing::KeeperLineX(PlatformOf(scenario)));
   return 0;
 }
 

@@ -67,7 +67,7 @@ void RectOutline(cairo_t* cr, double x0, double y0, double x1, double y1) {
 }
 
 // The floor, the markings and the walls; the context is in field millimetres.
-void DrawField(cairo_t* cr) {
+void DrawField(cairo_t* cr, double keeper_line_x) {
   using namespace sim::field;
   const double goal_back = kHalfLength + kGoalDepth;
 
@@ -113,8 +113,8 @@ void DrawField(cairo_t* cr) {
   SetLineWidthPx(cr, 2);
   const double dash = 6 / kScale;
   cairo_set_dash(cr, &dash, 1, 0);
-  cairo_move_to(cr, kKeeperLineX, -kKeeperLineHalfLength);
-  cairo_line_to(cr, kKeeperLineX, kKeeperLineHalfLength);
+  cairo_move_to(cr, keeper_line_x, -kKeeperLineHalfLength);
+  cairo_line_to(cr, keeper_line_x, kKeeperLineHalfLength);
   cairo_stroke(cr);
   cairo_set_dash(cr, nullptr, 0, 0);
 
@@ -255,7 +255,7 @@ void DrawCaption(cairo_t* cr, const PictureCaption& caption) {
   LegendEntry(cr, right, 24, kRobotTrail, false, "robot");
 }
 
-void DrawPicture(cairo_t* cr, const TrailRecorder& trails, const PictureCaption& caption) {
+void DrawPicture(cairo_t* cr, const TrailRecorder& trails, const PictureCaption& caption, double keeper_line_x) {
   SetColor(cr, kPaper);
   cairo_paint(cr);
   DrawCaption(cr, caption);
@@ -264,7 +264,7 @@ void DrawPicture(cairo_t* cr, const TrailRecorder& trails, const PictureCaption&
   const double centre_y = kBand + (kPictureHeight - kBand) / 2;
   cairo_translate(cr, kPictureWidth / 2.0, centre_y);
   cairo_scale(cr, kScale, -kScale);   // millimetres, y north
-  DrawField(cr);
+  DrawField(cr, keeper_line_x);
   DrawTrails(cr, trails.robots(), kRobotTrail, 0.85, 2);
   DrawTrails(cr, trails.balls(), kBallTrail, 1, 2);
   DrawBodies(cr, trails);
@@ -293,18 +293,20 @@ std::optional<PictureFormat> PictureFormatOf(const std::string& path) {
   return std::nullopt;
 }
 
-std::string DrawFieldPicture(PictureFormat format, const TrailRecorder& trails, const PictureCaption& caption) {
-  auto draw = [&](cairo_t* cr) { DrawPicture(cr, trails, caption); };
+std::string DrawFieldPicture(PictureFormat format, const TrailRecorder& trails, const PictureCaption& caption,
+                             double keeper_line_x) {
+  auto draw = [&](cairo_t* cr) { DrawPicture(cr, trails, caption, keeper_line_x); };
   if (format == PictureFormat::kPng) return RenderPng(kPictureWidth, kPictureHeight, draw);
   std::string svg = RenderSvg(kPictureWidth, kPictureHeight, draw);
   AddSvgTitle(svg, caption);
   return svg;
 }
 
-void WriteFieldPicture(const std::string& path, const TrailRecorder& trails, const PictureCaption& caption) {
+void WriteFieldPicture(const std::string& path, const TrailRecorder& trails, const PictureCaption& caption,
+                       double keeper_line_x) {
   const std::optional<PictureFormat> format = PictureFormatOf(path);
   if (!format) throw InputError(path + ": a picture must be an .svg or .png file");
-  const std::string bytes = DrawFieldPicture(*format, trails, caption);
+  const std::string bytes = DrawFieldPicture(*format, trails, caption, keeper_line_x);
   try {
     WriteFileAtomically(path, bytes);
   } catch (const std::runtime_error& e) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "render/episode_recorder.h"
+#include "sim/geometry.h"
 
 namespace cgnp {
 
@@ -29,13 +30,17 @@ struct PictureCaption {
 // The field (green playing area, the walls, the white markings, the keeper line) with
 // `trails` on it, in the style of the thesis's Figures 7.6, 7.11 and 7.20: every robot's
 // path as a blue line, its outline at the end and faintly at the start; every ball's
-// path in orange, the ball at the end of each piece. Returns the file's bytes.
-std::string DrawFieldPicture(PictureFormat format, const TrailRecorder& trails, const PictureCaption& caption);
+// path in orange, the ball at the end of each piece. The keeper line is drawn at x =
+// `keeper_line_x` (sim::sensing::KeeperLineX of the scenario's platform). Returns the
+// file's bytes.
+std::string DrawFieldPicture(PictureFormat format, const TrailRecorder& trails, const PictureCaption& caption,
+                             double keeper_line_x = sim::field::kKeeperLineX);
 
 // Draws the picture in the format of `path`'s name and writes it there whole or not at
 // all (through a temporary file and a rename). Throws InputError naming `path` for a name
 // that is neither .svg nor .png, or when it cannot be written.
-void WriteFieldPicture(const std::string& path, const TrailRecorder& trails, const PictureCaption& caption);
+void WriteFieldPicture(const std::string& path, const TrailRecorder& trails, const PictureCaption& caption,
+                       double keeper_line_x = sim::field::kKeeperLineX);
 
 }  // namespace cgnp
 
