@@ -3,7 +3,6 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <cmath>
 #include <csignal>
 #include <filesystem>
 #include <limits>
@@ -12,6 +11,7 @@
 #include <spdlog/spdlog.h>
 
 #include "local_workers.h"
+#include "report/seed_summary.h"
 #include "run_outputs/seeds_file.h"
 #include "run_outputs/summary.h"
 #include "training_config.h"
@@ -115,15 +115,14 @@ void CopyChosenRun(const std::string& out, std::uint64_t seed) {
 }
 
 void LogSpread(const SeedsRecord& record) {
-  double sum = 0, squares = 0;
-  for (const SeedRun& s : record.seeds) sum += s.best_fitness;
-  const double n = static_cast<double>(record.seeds.size());
-  const double mean = sum / n;
-  for (const SeedRun& s : record.seeds) squares += (s.best_fitness - mean) * (s.best_fitness - mean);
-  const double sd = n > 1 ? std::sqrt(squares / (n - 1)) : 0.0;
-  for (const SeedRun& s : record.seeds) spdlog::info("seed {}: best fitness {:.6g}", s.seed, s.best_fitness);
+  std::vector<double> fitness;
+  for (const SeedRun& s : record.seeds) {
+    spdlog::info("seed {}: best fitness {:.6g}", s.seed, s.best_fitness);
+    fitness.push_back(s.best_fitness);
+  }
+  const report::Spread spread = report::SpreadOf(fitness);
   spdlog::info("{} seeds: training fitness {:.6g} \u00b1 {:.3g} (sd); the next stage takes seed {} (by training fitness)",
-               record.seeds.size(), mean, sd, *record.chosen_seed);
+               record.seeds.size(), spread.mean, spread.sd, *record.chosen_seed);
 }
 
 }  // namespace

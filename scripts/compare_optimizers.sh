@@ -36,13 +36,7 @@ while [ $# -gt 0 ]; do
   esac
 done
 
-if [ -n "${CGNP_BIN_DIR:-}" ]; then
-  bin=$CGNP_BIN_DIR
-else
-  cgnp_ensure_packages
-  cgnp_build "$CGNP_ROOT/build" >/dev/null
-  bin="$CGNP_ROOT/build/bin"
-fi
+bin=$(cgnp_binaries)
 export CGNP_STAGES=$stages_dir
 mkdir -p "$out"
 for stage in $stages; do

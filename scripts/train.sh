@@ -49,13 +49,7 @@ out=${out:-$CGNP_ROOT/runs/$preset}
 stages="pursuit rotation defending keeper keeper_thesis_conditions"
 case " $stages all " in *" ${retrain:-all} "*) ;; *) echo "train.sh: --retrain: no stage '$retrain' (stages: $stages, all)" >&2; exit 2 ;; esac
 
-if [ -n "${CGNP_BIN_DIR:-}" ]; then
-  bin=$CGNP_BIN_DIR
-else
-  cgnp_ensure_packages
-  cgnp_build "$CGNP_ROOT/build" >/dev/null
-  bin="$CGNP_ROOT/build/bin"
-fi
+bin=$(cgnp_binaries)
 coordinator="$bin/cgnp-coordinator"
 mkdir -p "$out"
 out=$(cd "$out" && pwd)

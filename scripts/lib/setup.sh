@@ -38,3 +38,16 @@ cgnp_build() {
   cmake -S "$CGNP_ROOT" -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@" >/dev/null &&
     cmake --build "$dir" -j "$(nproc)"
 }
+
+# Prints the folder of the binaries the scripts run: $CGNP_BIN_DIR as it is (no install, no
+# build: the tests run the scripts this way), else build/bin after installing what is
+# missing and building.
+cgnp_binaries() {
+  if [ -n "${CGNP_BIN_DIR:-}" ]; then
+    printf '%s\n' "$CGNP_BIN_DIR"
+  else
+    cgnp_ensure_packages >&2
+    cgnp_build "$CGNP_ROOT/build" >/dev/null
+    printf '%s\n' "$CGNP_ROOT/build/bin"
+  fi
+}
