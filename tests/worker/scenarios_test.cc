@@ -2,6 +2,8 @@
 // broken physics or a flipped sign would miss (figures in the README, "Simulation").
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <thread>
 
 #include "cgnp/network_io.h"
@@ -181,6 +183,62 @@ TEST(ScenariosTest, OtherPursuitSeedsJitterTheStarts) {
   const Evaluation held_out = Eval("configs/thesis/appendix_a_target_pursuit.xml", scenario, 5);
   EXPECT_NE(grid.fitness, held_out.fitness);
   EXPECT_EQ(held_out.metrics.at("runs"), 480);
+}
+
+// goal_defending.start_spread: each shot's start moves within the spread, from draws of its
+// own; without one every start is the thesis's.
+TEST(DefendingStartSpreadTest, StartsStayWithinTheSpreadAndFillIt) {
+  const pb::Scenario spread = Scenario("goal_defending_spread", 400);
+  const pb::StartSpread& s = spread.goal_defending().start_spread();
+  const sim::Pose nominal = DefendingKeeperStart(PlatformOf(spread));
+  double widest[3] = {0, 0, 0};
+  for (const sim::Pose& start : DefendingKeeperStarts(spread, 5)) {
+    const double off[3] = {std::abs(start.x_mm - nominal.x_mm), std::abs(start.y_mm - nominal.y_mm),
+                           std::abs(start.heading_deg - nominal.heading_deg)};
+    EXPECT_LE(off[0], s.across_mm());
+    EXPECT_LE(off[1], s.along_mm());
+    EXPECT_LE(off[2], s.heading_deg());
+    for (int i = 0; i < 3; ++i) widest[i] = std::max(widest[i], off[i]);
+  }
+  EXPECT_GT(widest[0], 0.9 * s.across_mm());
+  EXPECT_GT(widest[1], 0.9 * s.along_mm());
+  EXPECT_GT(widest[2], 0.9 * s.heading_deg());
+  for (const sim::Pose& start : DefendingKeeperStarts(Scenario("goal_defending", 50), 5)) {
+    EXPECT_EQ(start.x_mm, nominal.x_mm);
+    EXPECT_EQ(start.y_mm, nominal.y_mm);
+    EXPECT_EQ(start.heading_deg, nominal.heading_deg);
+  }
+}
+
+TEST(DefendingStartSpreadTest, AZeroSpreadIsTheThesisScenario) {
+  pb::Scenario zero = Scenario("goal_defending_spread", 100);
+  zero.mutable_goal_defending()->clear_start_spread();
+  *zero.mutable_goal_defending()->mutable_start_spread() = pb::StartSpread();
+  const pb::Scenario thesis = Scenario("goal_defending", 100);
+  const Evaluation a = Eval("configs/networks/goal_defending.textproto", zero, 9);
+  const Evaluation b = Eval("configs/networks/goal_defending.textproto", thesis, 9);
+  EXPECT_EQ(a.fitness, b.fitness);
+  EXPECT_EQ(a.metrics, b.metrics);
+  EXPECT_NE(Eval("configs/networks/goal_defending.textproto", Scenario("goal_defending_spread", 100), 9).metrics,
+            b.metrics);
+}
+
+// Why the defending stage trains with the spread: a template that cuts "is the interception
+// point behind?" at 15 degrees instead of 90 plays the thesis's single start the same, but
+// not starts off the line or turned, as a keeper hands them over.
+TEST(DefendingStartSpreadTest, TheSpreadTellsAFragileJudgementFromASoundOne) {
+  const std::string file = SourcePath("configs/networks/goal_defending.textproto");
+  const std::unique_ptr<Network> sound = LoadNetwork(file);
+  pb::Network definition = ReadNetworkFile(file);
+  ASSERT_EQ(definition.nodes(2).if_statement().variable(), "RobotLeftGoalInterceptAbsAngle");
+  definition.mutable_nodes(2)->mutable_if_statement()->set_compare(15);
+  const std::unique_ptr<Network> fragile = BuildNetwork(definition, BuildContext{});
+  const pb::Scenario thesis = Scenario("goal_defending", 300), spread = Scenario("goal_defending_spread", 300);
+  const auto saves = [](const Network& n, const pb::Scenario& s) {
+    return Evaluate(&n, s, 4).Metric(shot_metric::kSaveRate);
+  };
+  EXPECT_NEAR(saves(*fragile, thesis), saves(*sound, thesis), 0.01);
+  EXPECT_LT(saves(*fragile, spread), saves(*sound, spread) - 0.05);
 }
 
 }  // namespace

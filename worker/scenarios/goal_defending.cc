@@ -1,14 +1,18 @@
 // Goal Defending (thesis Section 7.3): the keeper starts in the middle of the left goal area
-// facing north and is reset, network and all, before every shot. Scored by Eq. 7.3.
+// facing north (or near it, with a start spread) and is reset, network and all, before every
+// shot. Scored by Eq. 7.3.
 #include "scenarios/goal_defending.h"
 
+#include <algorithm>
 #include <memory>
+#include <vector>
 
 #include "scenarios/scenario_config.h"
 #include "scenarios/shot_player.h"
 #include "scenarios/shot_scenarios.h"
 #include "sim/geometry.h"
 #include "sim/sensors.h"
+#include "util/number_text.h"
 #include "util/random.h"
 
 namespace cgnp {
@@ -19,20 +23,46 @@ sim::Pose DefendingKeeperStart(const sim::PlatformSettings& platform) {
 
 namespace {
 
+inline constexpr std::uint64_t kStartSpreadStream = 2;
+
+double Offset(double half_width, Random& random) { return half_width > 0 ? random.Uniform(-half_width, half_width) : 0.0; }
+
+}  // namespace
+
+// The spread's draws come from a stream of their own, so that the shots stay those of a
+// scenario without one.
+std::vector<sim::Pose> DefendingKeeperStarts(const pb::Scenario& scenario, std::uint64_t seed) {
+  const pb::GoalDefending& g = scenario.goal_defending();
+  const pb::StartSpread& spread = g.start_spread();
+  const sim::Pose nominal = DefendingKeeperStart(PlatformOf(scenario));
+  Random random(Random::Derive(seed, kStartSpreadStream));
+  std::vector<sim::Pose> starts(static_cast<size_t>(std::max(0, g.shots())), nominal);
+  for (sim::Pose& start : starts) {
+    start.x_mm += Offset(spread.across_mm(), random);
+    start.y_mm += Offset(spread.along_mm(), random);
+    start.heading_deg += Offset(spread.heading_deg(), random);
+  }
+  return starts;
+}
+
+namespace {
+
 Evaluation RunGoalDefending(const Network* network, const pb::Scenario& scenario, std::uint64_t seed,
                             EpisodeRecorder* recorder) {
   const pb::GoalDefending& g = scenario.goal_defending();
   sim::SoccerWorld world(PlatformOf(scenario));
-  const sim::Pose start = DefendingKeeperStart(world.platform());
+  const std::vector<sim::Pose> starts = DefendingKeeperStarts(scenario, seed);
   std::unique_ptr<Controller> keeper;
-  if (network) world.AddRobot(start);
+  if (network) world.AddRobot(DefendingKeeperStart(world.platform()));
   world.AddBall(0, 0, /*sensor=*/false, 0);
   if (network) keeper = std::make_unique<Controller>(*network, world, 0, 0);
   ShotTotals totals;
   ShotPlayer player(world, keeper.get(), g.shot(), 0, totals, recorder);
-  for (const Shot& shot : DrawShots(g.shot(), g.shots(), Random::Derive(seed, kShotStream))) {
+  const std::vector<Shot> shots = DrawShots(g.shot(), g.shots(), Random::Derive(seed, kShotStream));
+  for (size_t k = 0; k < shots.size(); ++k) {
+    const Shot& shot = shots[k];
     if (keeper) {
-      sim::PlaceRobot(world.robot(0), start);
+      sim::PlaceRobot(world.robot(0), starts[k]);
       world.SetWheels(0, 0, 0);
       keeper->Reset();
     }
@@ -51,11 +81,23 @@ void Resolve(pb::Scenario& s, const Resolver& r) {
   T& t = *s.mutable_goal_defending();
   r.Resolve(t, &T::shots, &T::set_shots, "goal_defending.shots", 1000, 1, 1000000);
   ResolveShots(*t.mutable_shot(), "goal_defending.", r);
+  if (!t.has_start_spread()) return;  // left out, as every scenario before it was
+  using S = pb::StartSpread;
+  S& spread = *t.mutable_start_spread();
+  r.Resolve(spread, &S::across_mm, &S::set_across_mm, "goal_defending.start_spread.across_mm", 0.0, 0.0, 75.0);
+  r.Resolve(spread, &S::along_mm, &S::set_along_mm, "goal_defending.start_spread.along_mm", 0.0, 0.0, 200.0);
+  r.Resolve(spread, &S::heading_deg, &S::set_heading_deg, "goal_defending.start_spread.heading_deg", 0.0, 0.0, 180.0);
 }
 
 std::string Describe(const pb::Scenario& s) {
-  return "goal_defending: " + std::to_string(s.goal_defending().shots()) + " shots, each " +
-         DescribeShots(s.goal_defending().shot()) + "; the keeper reset before every shot";
+  const pb::GoalDefending& g = s.goal_defending();
+  const pb::StartSpread& spread = g.start_spread();
+  std::string text = "goal_defending: " + std::to_string(g.shots()) + " shots, each " + DescribeShots(g.shot()) +
+                     "; the keeper reset before every shot";
+  if (spread.across_mm() > 0 || spread.along_mm() > 0 || spread.heading_deg() > 0)
+    text += " to within " + Significant(spread.across_mm()) + " mm across and " + Significant(spread.along_mm()) +
+            " mm along the keeper line's middle, and " + Significant(spread.heading_deg()) + "\u00b0 of north";
+  return text;
 }
 
 // Shots end in cuts: the picture records until the last drawn one's.
