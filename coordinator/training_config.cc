@@ -86,13 +86,14 @@ TrainingPlan LoadTrainingPlan(const std::string& path, const std::string& preset
   plan.config_path = std::filesystem::absolute(path).lexically_normal().string();
   plan.config_content_hash = Hex64(Fnv1a64(text));
   ParseTextProto(text, path, &config);
-  pb::Scenario scenario_overrides;
+  pb::Scenario scenario_overrides = config.scenario_overrides();
+  config.clear_scenario_overrides();
   if (!preset_name.empty()) {
     const pb::Preset* preset = FindPreset(config, preset_name);
     if (!preset) throw InputError(path + ": no preset '" + preset_name + "' (presets: " + PresetNames(config) + ")");
     config.mutable_ga()->MergeFrom(preset->ga());
     config.mutable_hill_climbing()->MergeFrom(preset->hill_climbing());
-    scenario_overrides = preset->scenario();
+    scenario_overrides.MergeFrom(preset->scenario());
   }
   config.clear_presets();
   if (seed) config.set_seed(*seed);

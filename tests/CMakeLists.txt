@@ -101,8 +101,10 @@ target_compile_definitions(cgnp_coordinator_tests PRIVATE CGNP_SOURCE_DIR="${PRO
 gtest_discover_tests(cgnp_coordinator_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit TIMEOUT 120)
 
 # Unit tests of the reports' figures (tests/coordinator/report mirrors coordinator/report):
-# the aggregation over training seeds and what training added; no files, no processes.
+# the held-out scenario, the aggregation over training seeds and what training added; no
+# files, no processes.
 add_executable(cgnp_report_unit_tests
+  coordinator/report/heldout_test.cc
   coordinator/report/seed_summary_test.cc
   coordinator/report/training_added_test.cc
 )

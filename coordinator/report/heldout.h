@@ -54,7 +54,7 @@ bool IsThesisNetwork(const std::string& key);
 
 // The held-out scenario: the stage's resolved scenario, with kHeldoutShots shots for a
 // scenario with shots (the goal stages'), in episodes of kHeldoutEpisodeShots for a keeper
-// that is never reset.
+// (the same episodes whatever episodes it trained in).
 pb::Scenario HeldoutScenario(const pb::Scenario& scenario);
 
 // The metrics heldout.json keeps for a scenario, in order (fitness comes first, always):

@@ -125,6 +125,22 @@ class TrainerTest : public ::testing::Test {
   Outputs clean_;
 };
 
+// scenario_overrides: how a stage trains, under every preset; a preset's own scenario
+// settings come after it.
+TEST_F(TrainerTest, ScenarioOverridesHoldUnderEveryPresetAndAPresetsOwnComeAfter) {
+  std::ofstream(In(dir_, "smoke.textproto"), std::ios::app)
+      << "scenario_overrides { goal_defending { shots: 7 } }\n"
+      << "presets { name: \"plain\" }\n"
+      << "presets { name: \"own\" scenario { goal_defending { shots: 9 } } }\n";
+  const auto shots = [&](const std::string& preset) {
+    return LoadTrainingPlan(In(dir_, "smoke.textproto"), preset, std::nullopt).definition.scenario().goal_defending().shots();
+  };
+  EXPECT_EQ(shots(""), 7);
+  EXPECT_EQ(shots("plain"), 7);
+  EXPECT_EQ(shots("own"), 9);
+  EXPECT_FALSE(LoadTrainingPlan(In(dir_, "smoke.textproto"), "own", std::nullopt).config.has_scenario_overrides());
+}
+
 TEST_F(TrainerTest, WrongResultsFoundLateAreReplayedAway) {
   ScriptedWorkers workers(Definition(), /*caught_after=*/3, /*lies=*/true);
   const Outputs o = Train(dir_, "lied_to", &workers);

@@ -179,9 +179,7 @@ ScenarioType MakeType() {
   type.resolve = &Resolve;
   type.size = [](const pb::Scenario& s) { return ScenarioSize{shot_metric::kShots, s.goal_keeper().shots()}; };
   type.set_shots = [](pb::Scenario& s, int shots) { s.mutable_goal_keeper()->set_shots(shots); };
-  type.set_episode_shots = [](pb::Scenario& s, int shots) {
-    if (s.goal_keeper().episode_shots() == 0) s.mutable_goal_keeper()->set_episode_shots(shots);
-  };
+  type.set_episode_shots = [](pb::Scenario& s, int shots) { s.mutable_goal_keeper()->set_episode_shots(shots); };
   type.describe = &Describe;
   type.results = &Results;
   type.episode = &Episode;

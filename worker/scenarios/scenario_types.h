@@ -58,8 +58,9 @@ struct ScenarioType {
   std::function<ScenarioSize(const pb::Scenario&)> size;
   // Sets the number of shots; null for a scenario without shots.
   std::function<void(pb::Scenario&, int shots)> set_shots;
-  // Splits its shots into independent episodes of `shots` each, unless the scenario sets its
-  // own; null for a scenario whose every shot or run starts afresh already.
+  // Splits its shots into independent episodes of `shots` each, whatever the scenario set
+  // (held-out evaluations judge every keeper in the same episodes, however it trained); null
+  // for a scenario whose every shot or run starts afresh already.
   std::function<void(pb::Scenario&, int shots)> set_episode_shots;
   // One sentence for a report's settings: "goal_defending: 1000 shots, each ...".
   std::function<std::string(const pb::Scenario&)> describe;

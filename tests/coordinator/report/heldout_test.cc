@@ -1,0 +1,33 @@
+// Unit tests of the held-out scenario (coordinator/report/heldout.h): every stage is judged
+// on the same shots and, for the keepers, the same episodes, however it trained.
+#include "report/heldout.h"
+
+#include <gtest/gtest.h>
+
+namespace {
+
+using cgnp::report::HeldoutScenario;
+using cgnp::report::kHeldoutEpisodeShots;
+using cgnp::report::kHeldoutShots;
+
+TEST(HeldoutScenarioTest, KeepersAreJudgedInTheSameEpisodesWhateverTheyTrainedIn) {
+  for (int trained_in : {0, 100, 1000}) {
+    cgnp::pb::Scenario trained;
+    trained.mutable_goal_keeper()->set_shots(300);
+    trained.mutable_goal_keeper()->set_episode_shots(trained_in);
+    const cgnp::pb::Scenario heldout = HeldoutScenario(trained);
+    EXPECT_EQ(heldout.goal_keeper().shots(), kHeldoutShots) << trained_in;
+    EXPECT_EQ(heldout.goal_keeper().episode_shots(), kHeldoutEpisodeShots) << trained_in;
+  }
+}
+
+TEST(HeldoutScenarioTest, GoalDefendingKeepsItsResetsAndTakesTheHeldoutShots) {
+  cgnp::pb::Scenario trained;
+  trained.mutable_goal_defending()->set_shots(200);
+  trained.mutable_goal_defending()->mutable_start_spread()->set_along_mm(100);
+  const cgnp::pb::Scenario heldout = HeldoutScenario(trained);
+  EXPECT_EQ(heldout.goal_defending().shots(), kHeldoutShots);
+  EXPECT_EQ(heldout.goal_defending().start_spread().along_mm(), 100);
+}
+
+}  // namespace
