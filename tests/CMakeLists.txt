@@ -54,6 +54,7 @@ add_executable(cgnp_worker_tests
   worker/objectives_test.cc
   worker/scenario_config_test.cc
   worker/scenarios_test.cc
+  worker/frame_log_test.cc
 )
 target_include_directories(cgnp_worker_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
 target_link_libraries(cgnp_worker_tests PRIVATE cgnp_eval GTest::gtest_main)

@@ -18,6 +18,7 @@ add_library(cgnp_eval STATIC
   scenarios/goal_keeper.cc
   scenarios/scenario_types.cc
   scenarios/evaluation.cc
+  scenarios/frame_log.cc
   scenarios/run_evaluator.cc
 )
 target_include_directories(cgnp_eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

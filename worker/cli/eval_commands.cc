@@ -5,9 +5,11 @@
 
 #include "cgnp/network_io.h"
 #include "scenarios/evaluation.h"
+#include "scenarios/frame_log.h"
 #include "scenarios/scenario_config.h"
 #include "scenarios/scenario_types.h"
 #include "util/input_error.h"
+#include "util/text_file.h"
 #include "util/flag_checks.h"
 
 namespace cgnp {
@@ -18,12 +20,16 @@ struct EvalOptions {
   std::string scenario;
   std::uint64_t seed = kDefaultSeed;
   int shots = 0;   // 0: the scenario's own
+  std::string frames;   // a CSV of every step, when given
 };
 
 int RunEval(const EvalOptions& options) {
   const pb::Scenario scenario = ScenarioOf(options.scenario, options.shots);
   std::unique_ptr<Network> network = LoadNetwork(options.network);
-  const Evaluation evaluation = Evaluate(network.get(), scenario, options.seed);
+  FrameLog frame_log;
+  const Evaluation evaluation =
+      Evaluate(network.get(), scenario, options.seed, options.frames.empty() ? nullptr : &frame_log);
+  if (!options.frames.empty()) WriteFileAtomically(options.frames, frame_log.csv());
   std::cout << EvaluationToJson(evaluation).dump() << "\n" << std::flush;
   return 0;
 }
@@ -47,6 +53,9 @@ void AddEvalCommands(CLI::App& app, Command& chosen) {
   cmd->add_option("--scenario", eval->scenario, "Scenario file (configs/scenarios/*.textproto)")->required();
   cmd->add_option("--seed", eval->seed, "Seed of the scenario's random draws (default 0)")->check(UnsignedInteger64());
   cmd->add_option("--shots", eval->shots, "Number of shots (goal scenarios only)")->check(CLI::Range(1, 10000000));
+  cmd->add_option("--frames", eval->frames,
+                  "Also write every step's robot and ball positions, velocities and wheel commands "
+                  "to this CSV file (written whole or not at all)");
   cmd->callback([eval, &chosen] { chosen = [eval] { return RunEval(*eval); }; });
 }
 
