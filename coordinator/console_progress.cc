@@ -22,7 +22,7 @@ std::string Duration(double seconds) {
 
 ConsoleProgress::ConsoleProgress() : terminal_(::isatty(STDERR_FILENO)) {}
 
-void ConsoleProgress::Report(const ProgressReport& r) {
+void ConsoleProgress::Report(const dds::Progress& r) {
   char line[256];
   std::snprintf(line, sizeof line, "%-13s %4d/%-4d best %.6g mean %.6g evaluations %llu workers %d elapsed %s eta %s",
                 r.phase.c_str(), r.generation, r.generations, r.best, r.mean,

@@ -1,7 +1,7 @@
 #ifndef CGNP_COORDINATOR_CONSOLE_PROGRESS_H_
 #define CGNP_COORDINATOR_CONSOLE_PROGRESS_H_
 
-#include "progress.h"
+#include "progress_sink.h"
 
 namespace cgnp {
 
@@ -10,7 +10,7 @@ namespace cgnp {
 class ConsoleProgress : public ProgressSink {
  public:
   ConsoleProgress();
-  void Report(const ProgressReport& report) override;
+  void Report(const dds::Progress& progress) override;
 
  private:
   bool terminal_;

@@ -24,11 +24,8 @@ DdsTraining::DdsTraining(const TrainingPlan& plan, const TrainOptions& options, 
     const std::string binary = options.worker_binary.empty() ? LocalWorkers::DefaultBinary() : options.worker_binary;
     local_workers_ = std::make_unique<LocalWorkers>(binary, options.local_workers, options.domain, options.dds_config);
   }
-  ProgressReport waiting;
-  waiting.phase = "waiting";
-  waiting.generations = plan.config.ga().generations();
-  waiting.message = "waiting for workers";
-  Report(waiting);
+  Report(dds::Progress{
+      .phase = "waiting", .generations = plan.config.ga().generations(), .message = "waiting for workers"});
 }
 
 DdsTraining::~DdsTraining() {
@@ -37,24 +34,16 @@ DdsTraining::~DdsTraining() {
   dispatcher_.reset();
 }
 
-void DdsTraining::Report(const ProgressReport& r) {
-  if (console_ && r.phase != "waiting") console_->Report(r);
-  dds::ProgressMsg msg;
-  msg.run_id = dispatcher_ ? dispatcher_->run_id() : "";
-  msg.name = name_;
-  msg.phase = r.phase;
-  msg.generation = r.generation;
-  msg.generations = r.generations;
-  msg.best = r.best;
-  msg.mean = r.mean;
-  msg.evaluations_done = r.evaluations_done;
-  msg.evaluations_total = r.evaluations_total;
-  msg.workers_alive = dispatcher_ ? dispatcher_->workers_alive() : 0;
-  msg.elapsed_s = r.elapsed_s;
-  msg.eta_s = r.eta_s;
-  msg.message = r.message;
+// The trainer's record as it is, with what only this side knows: the run's id, the config's
+// name and the workers the dispatcher sees.
+void DdsTraining::Report(const dds::Progress& progress) {
+  if (console_ && progress.phase != "waiting") console_->Report(progress);
+  dds::Progress published = progress;
+  published.run_id = dispatcher_ ? dispatcher_->run_id() : "";
+  published.name = name_;
+  published.workers_alive = dispatcher_ ? dispatcher_->workers_alive() : 0;
   try {
-    dds::Write(progress_writer_.get(), msg);
+    dds::Write(progress_writer_.get(), published);
   } catch (const std::exception& e) {
     spdlog::warn("publishing progress: {}", e.what());
   }

@@ -8,7 +8,7 @@
 #include "dds_dispatcher.h"
 #include "local_workers.h"
 #include "result_verifier.h"
-#include "progress.h"
+#include "progress_sink.h"
 #include "train_command.h"
 #include "training_config.h"
 
@@ -26,7 +26,7 @@ class DdsTraining : public ProgressSink {
 
   // The dispatcher, behind a ResultVerifier when dispatch.verify_fraction > 0.
   Evaluator& evaluator() { return verifier_ ? static_cast<Evaluator&>(*verifier_) : *dispatcher_; }
-  void Report(const ProgressReport& report) override;
+  void Report(const dds::Progress& progress) override;
 
  private:
   std::string name_;

@@ -19,7 +19,7 @@ namespace {
 std::atomic<bool> g_stop{false};
 extern "C" void OnStop(int) { g_stop = true; }
 
-nlohmann::json ToJson(const dds::ProgressMsg& p) {
+nlohmann::json ToJson(const dds::Progress& p) {
   return {{"run_id", p.run_id},
           {"name", p.name},
           {"phase", p.phase},
@@ -36,7 +36,7 @@ nlohmann::json ToJson(const dds::ProgressMsg& p) {
           {"alive", p.alive}};
 }
 
-void PrintTable(const std::map<std::string, dds::ProgressMsg>& runs) {
+void PrintTable(const std::map<std::string, dds::Progress>& runs) {
   std::printf("%-28s %-13s %9s %12s %12s %11s %7s %8s\n", "run", "phase", "gen", "best", "mean", "evaluations",
               "workers", "eta");
   for (const auto& [id, p] : runs)
@@ -56,13 +56,13 @@ int RunMonitor(const MonitorOptions& options) {
   dds::Entity reader = dds::CreateReader(participant.get(), topic.get(), dds::TopicKind::kProgress);
   std::signal(SIGINT, OnStop);
   std::signal(SIGTERM, OnStop);
-  std::map<std::string, dds::ProgressMsg> runs;
+  std::map<std::string, dds::Progress> runs;
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   auto last_new = start;
   while (!g_stop) {
     bool changed = false;
-    for (const dds::ProgressMsg& p : dds::TakeProgress(reader.get())) {
+    for (const dds::Progress& p : dds::TakeProgress(reader.get())) {
       if (p.run_id.empty()) continue;
       auto [it, inserted] = runs.try_emplace(p.run_id, p);
       if (inserted) last_new = Clock::now();

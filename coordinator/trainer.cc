@@ -82,7 +82,7 @@ void Trainer::AddRow(int generation, const std::vector<Individual>& individuals,
 
 void Trainer::Report(const std::string& phase, int generation, const std::vector<Individual>& individuals) {
   if (!progress_) return;
-  ProgressReport r;
+  dds::Progress r;
   r.phase = phase;
   r.generation = generation;
   r.generations = plan_.config.ga().generations();

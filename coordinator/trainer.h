@@ -9,7 +9,7 @@
 
 #include "evaluator.h"
 #include "individual.h"
-#include "progress.h"
+#include "progress_sink.h"
 #include "result_cache.h"
 #include "run_outputs/summary.h"
 #include "run_state.h"

@@ -51,7 +51,7 @@ cgnp_WorkerStatus ToIdl(const WorkerStatusMsg& m) {
                            .protocol_version = m.protocol_version};
 }
 
-cgnp_Progress ToIdl(const ProgressMsg& m) {
+cgnp_Progress ToIdl(const Progress& m) {
   return cgnp_Progress{.run_id = Str(m.run_id),
                        .name = Str(m.name),
                        .phase = Str(m.phase),
@@ -146,8 +146,8 @@ WorkerStatusMsg FromIdl(const cgnp_WorkerStatus& s, const dds_sample_info_t& inf
   return m;
 }
 
-ProgressMsg FromIdl(const cgnp_Progress& s, const dds_sample_info_t& info) {
-  ProgressMsg m;
+Progress FromIdl(const cgnp_Progress& s, const dds_sample_info_t& info) {
+  Progress m;
   m.run_id = Text(s.run_id);
   m.alive = Alive(info);
   if (info.valid_data) {

@@ -10,9 +10,9 @@
 
 namespace cgnp::dds {
 
-// Conversion between the plain messages (messages.h) and the structs idlc generates from
-// idl/cgnp.idl: the only place that knows the generated field names. No DDS entity is
-// needed, so a round trip is a unit test.
+// Conversion between the plain messages (messages.h, progress.h) and the structs idlc
+// generates from idl/cgnp.idl: the only place that knows the generated field names. No DDS
+// entity is needed, so a round trip is a unit test.
 //
 // To*: the generated struct BORROWS the message's strings and sequences (nothing is
 // copied): it is valid only while the message lives unchanged, and must never be freed
@@ -26,7 +26,7 @@ namespace cgnp::dds {
 
 cgnp_RunDefinition ToIdl(const RunDefinitionMsg& msg);
 cgnp_WorkerStatus ToIdl(const WorkerStatusMsg& msg);
-cgnp_Progress ToIdl(const ProgressMsg& msg);
+cgnp_Progress ToIdl(const Progress& progress);
 
 class IdlTaskBatch {
  public:
@@ -57,7 +57,7 @@ RunDefinitionMsg FromIdl(const cgnp_RunDefinition& s, const dds_sample_info_t& i
 TaskBatchMsg FromIdl(const cgnp_TaskBatch& s, const dds_sample_info_t& info);
 ResultBatchMsg FromIdl(const cgnp_ResultBatch& s, const dds_sample_info_t& info);
 WorkerStatusMsg FromIdl(const cgnp_WorkerStatus& s, const dds_sample_info_t& info);
-ProgressMsg FromIdl(const cgnp_Progress& s, const dds_sample_info_t& info);
+Progress FromIdl(const cgnp_Progress& s, const dds_sample_info_t& info);
 
 }  // namespace cgnp::dds
 

@@ -54,8 +54,8 @@ void Write(dds_entity_t writer, const WorkerStatusMsg& msg) {
   CheckWrite(dds_write(writer, &s));
 }
 
-void Write(dds_entity_t writer, const ProgressMsg& msg) {
-  const cgnp_Progress s = ToIdl(msg);
+void Write(dds_entity_t writer, const Progress& progress) {
+  const cgnp_Progress s = ToIdl(progress);
   CheckWrite(dds_write(writer, &s));
 }
 
@@ -86,9 +86,8 @@ std::vector<WorkerStatusMsg> TakeWorkerStatus(dds_entity_t reader) {
   return Drain<cgnp_WorkerStatus, WorkerStatusMsg>(reader, StateChanges::kKeep);
 }
 
-std::vector<ProgressMsg> TakeProgress(dds_entity_t reader) {
-  return Drain<cgnp_Progress, ProgressMsg>(reader, StateChanges::kKeep);
+std::vector<Progress> TakeProgress(dds_entity_t reader) {
+  return Drain<cgnp_Progress, Progress>(reader, StateChanges::kKeep);
 }
-
 
 }  // namespace cgnp::dds

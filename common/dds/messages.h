@@ -8,10 +8,13 @@
 
 #include <dds/dds.h>
 
+#include "dds/progress.h"
+
 namespace cgnp::dds {
 
 // C++ forms of the IDL's samples (idl/cgnp.idl), with Write and Take for each (the
-// conversion to and from the generated C structs: message_conversion.h). Take returns every sample available and
+// conversion to and from the generated C structs: message_conversion.h); a run's progress
+// is the Progress record (progress.h). Take returns every sample available and
 // removes it from the reader; `alive` is false for a keyed instance whose writer disposed it
 // or is gone (the sample then only carries the key).
 
@@ -78,31 +81,12 @@ struct WorkerStatusMsg {
   bool operator==(const WorkerStatusMsg&) const = default;
 };
 
-struct ProgressMsg {
-  std::string run_id = {};
-  std::string name = {};
-  std::string phase = {};
-  int generation = 0;
-  int generations = 0;
-  double best = 0;
-  double mean = 0;
-  std::uint64_t evaluations_done = 0;
-  std::uint64_t evaluations_total = 0;
-  int workers_alive = 0;
-  double elapsed_s = 0;
-  double eta_s = -1;
-  std::string message = {};
-  bool alive = true;
-
-  bool operator==(const ProgressMsg&) const = default;
-};
-
 // Each Write throws std::runtime_error when Cyclone refuses the sample.
 void Write(dds_entity_t writer, const RunDefinitionMsg& msg);
 void Write(dds_entity_t writer, const TaskBatchMsg& msg);
 void Write(dds_entity_t writer, const ResultBatchMsg& msg);
 void Write(dds_entity_t writer, const WorkerStatusMsg& msg);
-void Write(dds_entity_t writer, const ProgressMsg& msg);
+void Write(dds_entity_t writer, const Progress& progress);
 
 // Disposes the keyed instance named by the message's key.
 void Dispose(dds_entity_t writer, const WorkerStatusMsg& msg);
@@ -112,7 +96,7 @@ std::vector<RunDefinitionMsg> TakeRunDefinitions(dds_entity_t reader);
 std::vector<TaskBatchMsg> TakeTaskBatches(dds_entity_t reader);
 std::vector<ResultBatchMsg> TakeResultBatches(dds_entity_t reader);
 std::vector<WorkerStatusMsg> TakeWorkerStatus(dds_entity_t reader);
-std::vector<ProgressMsg> TakeProgress(dds_entity_t reader);
+std::vector<Progress> TakeProgress(dds_entity_t reader);
 
 }  // namespace cgnp::dds
 

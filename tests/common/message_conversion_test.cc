@@ -48,7 +48,19 @@ TEST(MessageConversionTest, WorkerStatusRoundTrips) {
 }
 
 TEST(MessageConversionTest, ProgressRoundTrips) {
-  ProgressMsg m{"run-1", "defending", "ga", 3, 40, 0.75, 0.5, 1200, 4800, 8, 12.5, -1, "ok", true};
+  const Progress m{.run_id = "run-1",
+                   .name = "defending",
+                   .phase = "ga",
+                   .generation = 3,
+                   .generations = 40,
+                   .best = 0.75,
+                   .mean = 0.5,
+                   .evaluations_done = 1200,
+                   .evaluations_total = 4800,
+                   .workers_alive = 8,
+                   .elapsed_s = 12.5,
+                   .eta_s = -1,
+                   .message = "ok"};
   EXPECT_EQ(FromIdl(ToIdl(m), Info()), m);
 }
 
@@ -62,7 +74,7 @@ TEST(MessageConversionTest, AKeyOnlySampleGivesTheKeyAndLivelinessOnly) {
   EXPECT_EQ(ended, (RunDefinitionMsg{.run_id = "run-1", .alive = false}));
 
   cgnp_Progress bare{};   // a key-only sample may come without any string
-  const ProgressMsg p = FromIdl(bare, Info(false, DDS_IST_NOT_ALIVE_DISPOSED));
+  const Progress p = FromIdl(bare, Info(false, DDS_IST_NOT_ALIVE_DISPOSED));
   EXPECT_EQ(p.run_id, "");
   EXPECT_FALSE(p.alive);
 }

@@ -1,0 +1,37 @@
+#ifndef CGNP_DDS_PROGRESS_H_
+#define CGNP_DDS_PROGRESS_H_
+
+#include <cstdint>
+#include <string>
+
+namespace cgnp::dds {
+
+// Where a run stands, after each generation or hill-climbing round: the one definition of a
+// progress record. The trainer fills it, every ProgressSink takes it (the console, the DDS
+// publisher, which adds the run's id), and `monitor` reads it back off the cgnp_progress
+// topic. Its wire form is the IDL's Progress (idl/cgnp.idl); message_conversion.cc is the
+// only place that converts between the two. Plain C++, so in-process runs use it too.
+struct Progress {
+  std::string run_id = {};      // the dispatcher's run id: set by the DDS publisher
+  std::string name = {};        // the config's name: set by the DDS publisher
+  std::string phase = {};       // waiting, ga, hill_climbing, done, failed, interrupted
+  int generation = 0;           // GA generation, or G + hill-climbing round
+  int generations = 0;          // G
+  double best = 0;
+  double mean = 0;
+  std::uint64_t evaluations_done = 0;
+  std::uint64_t evaluations_total = 0;   // P x (G + 1), the GA's share
+  int workers_alive = 0;
+  double elapsed_s = 0;
+  double eta_s = -1;            // -1: unknown
+  std::string message = {};
+  // Read off the topic only (never sent): false once the run's writer disposed it or is
+  // gone; the record then carries only its run_id.
+  bool alive = true;
+
+  bool operator==(const Progress&) const = default;
+};
+
+}  // namespace cgnp::dds
+
+#endif  // CGNP_DDS_PROGRESS_H_
