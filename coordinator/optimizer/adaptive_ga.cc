@@ -61,8 +61,8 @@ std::unique_ptr<Optimizer> AdaptiveGa::Make(std::vector<GeneInfo> genes, const p
   Resolve(resolved);
   const pb::AdaptiveGaSettings& s = resolved.adaptive_ga();
   const AdaptiveRates rates{s.k1(), s.k2(), s.k3(), s.k4(), s.default_p_mutation()};
-  return std::make_unique<AdaptiveGa>(std::move(genes), settings.population(), !settings.has_elitism() || settings.elitism(),
-                                      rates);
+  // Elitism's default is the plan's (training_config.cc), as for the other optimizers.
+  return std::make_unique<AdaptiveGa>(std::move(genes), settings.population(), settings.elitism(), rates);
 }
 
 void AdaptiveGa::Resolve(pb::GaSettings& settings) {

@@ -21,9 +21,11 @@ TournamentMuPlusLambda::TournamentMuPlusLambda(std::vector<GeneInfo> genes, GaPa
       breeding_(std::move(genes), parameters, TournamentOperators(tournament_size)) {}
 
 std::unique_ptr<Optimizer> TournamentMuPlusLambda::Make(std::vector<GeneInfo> genes, const pb::GaSettings& settings) {
-  const GaParameters parameters{settings.population(), settings.p_crossover(), settings.p_mutation(), false};
-  const int size = settings.tournament_mu_plus_lambda().tournament_size();
-  return std::make_unique<TournamentMuPlusLambda>(std::move(genes), parameters, size > 0 ? size : kDefaultTournamentSize);
+  pb::GaSettings resolved = settings;   // a plan's settings are resolved already; a test's may not be
+  Resolve(resolved);
+  const GaParameters parameters{resolved.population(), resolved.p_crossover(), resolved.p_mutation(), false};
+  return std::make_unique<TournamentMuPlusLambda>(std::move(genes), parameters,
+                                                  resolved.tournament_mu_plus_lambda().tournament_size());
 }
 
 void TournamentMuPlusLambda::Resolve(pb::GaSettings& settings) {
