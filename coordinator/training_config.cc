@@ -20,12 +20,13 @@ void Require(bool ok, const std::string& file, const std::string& field, const s
 }
 
 // Defaults: the thesis's settings (Sections 7.1.3-7.4.3: pCrossover 0.6, pMutation 0.08,
-// 120 x 40), hill climbing on the top 5% for at most 20 rounds.
+// 120 x 40), hill climbing on the top 5% for at most 20 rounds. Generations and the
+// probabilities may be 0 (`optional`: the default only when unset); a population may not.
 void ResolveGa(pb::GaSettings& ga, const std::string& file) {
   if (ga.population() == 0) ga.set_population(120);
-  if (ga.generations() == 0) ga.set_generations(40);
-  if (ga.p_crossover() == 0) ga.set_p_crossover(0.6);
-  if (ga.p_mutation() == 0) ga.set_p_mutation(0.08);
+  if (!ga.has_generations()) ga.set_generations(40);
+  if (!ga.has_p_crossover()) ga.set_p_crossover(0.6);
+  if (!ga.has_p_mutation()) ga.set_p_mutation(0.08);
   if (!ga.has_elitism()) ga.set_elitism(true);
   Require(ga.population() >= 2 && ga.population() <= 100000, file, "ga.population", "must be 2..100000");
   Require(ga.generations() >= 0 && ga.generations() <= 100000, file, "ga.generations", "must be 0..100000");

@@ -89,6 +89,7 @@ add_executable(cgnp_coordinator_tests
   coordinator/tournament_mu_plus_lambda_test.cc
   coordinator/hill_climbing_test.cc
   coordinator/trainer_test.cc
+  coordinator/training_config_test.cc
   coordinator/run_outputs_test.cc
   coordinator/result_cache_test.cc
   coordinator/result_verifier_test.cc

@@ -456,6 +456,10 @@ TEST_F(CalibrateCliTest, TableHasARowPerNetworkAndAPlatformOverrideChangesTheFig
   ASSERT_TRUE(Succeeded(slow));
   ASSERT_TRUE(Succeeded(set));
   EXPECT_NE(nlohmann::json::parse(slow.out)["rows"], nlohmann::json::parse(set.out)["rows"]);
+  // 0 is a value of an override too (an `optional` field), not "the scenario's own".
+  const Result undamped = Calibrate({"--only", "Appendix B", "--json", "--platform", "angular_damping: 0"});
+  ASSERT_TRUE(Succeeded(undamped));
+  EXPECT_NE(nlohmann::json::parse(undamped.out)["rows"], nlohmann::json::parse(set.out)["rows"]);
 }
 
 TEST_F(CalibrateCliTest, ABadPlatformIsAnInputErrorNamingTheFlag) {

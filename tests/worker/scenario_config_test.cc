@@ -33,6 +33,43 @@ TEST(ScenarioConfigTest, DefaultsFillEmptyFields) {
   EXPECT_EQ(ResolveScenario(s, "s").SerializeAsString(), s.SerializeAsString());
 }
 
+TEST(ScenarioConfigTest, ThePlatformsDefaultsAreThoseOfPlatformSettings) {
+  // One home: an empty platform resolves to what sim::PlatformSettings starts with.
+  EXPECT_TRUE(PlatformOf(ResolveScenario(ParseScenarioText("goal_defending {}", "s"), "s")) == sim::PlatformSettings{});
+}
+
+TEST(ScenarioConfigTest, ZeroIsAValueWhereItIsValid) {
+  // No drag, no damping, no jitter and no grace are settings; unset, each takes its default.
+  const pb::Scenario zero = ResolveScenario(
+      ParseScenarioText("platform { robot_drag_per_s: 0 ball_drag_per_s: 0 angular_damping: 0 } "
+                        "target_pursuit { jitter_mm: 0 jitter_deg: 0 }", "s"), "s");
+  EXPECT_EQ(zero.platform().robot_drag_per_s(), 0.0);
+  EXPECT_EQ(zero.platform().ball_drag_per_s(), 0.0);
+  EXPECT_EQ(zero.platform().angular_damping(), 0.0);
+  EXPECT_EQ(zero.target_pursuit().jitter_mm(), 0.0);
+  EXPECT_EQ(zero.target_pursuit().jitter_deg(), 0.0);
+  const pb::Scenario unset = ResolveScenario(ParseScenarioText("target_pursuit {}", "s"), "s");
+  EXPECT_EQ(unset.platform().robot_drag_per_s(), 2.0);
+  EXPECT_EQ(unset.platform().ball_drag_per_s(), 0.25);
+  EXPECT_EQ(unset.platform().angular_damping(), 0.1);
+  EXPECT_EQ(unset.target_pursuit().jitter_mm(), 60.0);
+  EXPECT_EQ(unset.target_pursuit().jitter_deg(), 20.0);
+  const auto grace = [](const std::string& keeper) {
+    return ResolveScenario(ParseScenarioText("goal_keeper { " + keeper + " }", "s"), "s").goal_keeper().displacement_grace_s();
+  };
+  EXPECT_EQ(grace("displacement_grace_s: 0"), 0.0);
+  EXPECT_EQ(grace(""), 3.0);
+  // Resolving a resolved scenario with zeros changes nothing either.
+  EXPECT_EQ(ResolveScenario(zero, "s").SerializeAsString(), zero.SerializeAsString());
+}
+
+TEST(ScenarioConfigTest, AnOverrideOfZeroOverrides) {
+  // Scenario overrides and presets merge messages: an explicit 0 is set, so it merges.
+  pb::Scenario s = LoadScenario(SourcePath("configs/scenarios/goal_defending.textproto"));
+  s.MergeFrom(ParseScenarioText("platform { ball_drag_per_s: 0 }", "o"));
+  EXPECT_EQ(ResolveScenario(s, "s").platform().ball_drag_per_s(), 0.0);
+}
+
 TEST(ScenarioConfigTest, ShippedFilesSayTheDefaults) {
   // The files document the defaults by stating them: resolving an empty scenario of the
   // same kind must give the same settings.

@@ -120,7 +120,7 @@ void Resolve(pb::Scenario& s, const Resolver& r) {
   r.Resolve(t, &T::shots, &T::set_shots, "goal_keeper.shots", 1000, 1, 1000000);
   ResolveShots(*t.mutable_shot(), "goal_keeper.", r);
   r.Resolve(t, &T::displacement_probability, &T::set_displacement_probability, "goal_keeper.displacement_probability", 0.0, 0.0, 1.0);
-  r.Resolve(t, &T::displacement_grace_s, &T::set_displacement_grace_s, "goal_keeper.displacement_grace_s", 3.0, 0.0, 60.0);
+  r.Resolve(t, &T::has_displacement_grace_s, &T::displacement_grace_s, &T::set_displacement_grace_s, "goal_keeper.displacement_grace_s", 3.0, 0.0, 60.0);
   r.Resolve(t, &T::goal_entry_penalty, &T::set_goal_entry_penalty, "goal_keeper.goal_entry_penalty", 0.0, 0.0, 1e6);
   r.Resolve(t, &T::unrecovered_penalty, &T::set_unrecovered_penalty, "goal_keeper.unrecovered_penalty", 0.0, 0.0, 1e6);
   r.Resolve(t, &T::recovery_distance_mm, &T::set_recovery_distance_mm, "goal_keeper.recovery_distance_mm", 40.0, 1.0, 1000.0);

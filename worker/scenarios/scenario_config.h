@@ -15,8 +15,9 @@ pb::Scenario LoadScenario(const std::string& path);
 // Parses scenario text (not yet resolved).
 pb::Scenario ParseScenarioText(const std::string& text, const std::string& file);
 
-// Fills every field left at 0 with its default and checks every value's range; throws
-// InputError ("file: goal_defending.shots: ...") for a value out of range or no scenario.
+// Fills every unset field with its default (resolver.h: 0, or unset for an `optional`
+// field) and checks every value's range; throws InputError ("file: goal_defending.shots:
+// ...") for a value out of range or no scenario.
 // Resolving a resolved scenario changes nothing.
 pb::Scenario ResolveScenario(const pb::Scenario& scenario, const std::string& file);
 

@@ -53,7 +53,7 @@ struct ScenarioType {
   std::string name;   // the oneof field, as in files, heldout.json and captions: "goal_keeper"
   // Evaluate's contract (evaluation.h), on a scenario of this kind.
   std::function<Evaluation(const Network*, const pb::Scenario&, std::uint64_t seed, EpisodeRecorder*)> run;
-  // Fills this kind's fields left at 0 with their defaults and checks their ranges.
+  // Fills this kind's unset fields with their defaults and checks their ranges (resolver.h).
   std::function<void(pb::Scenario&, const Resolver&)> resolve;
   std::function<ScenarioSize(const pb::Scenario&)> size;
   // Sets the number of shots; null for a scenario without shots.

@@ -140,8 +140,8 @@ void Resolve(pb::Scenario& s, const Resolver& r) {
   r.Resolve(t, &T::headings, &T::set_headings, "target_pursuit.headings", 4, 1, 36);
   r.Resolve(t, &T::ball_positions, &T::set_ball_positions, "target_pursuit.ball_positions", 5, 1, 5);
   r.Resolve(t, &T::time_limit_s, &T::set_time_limit_s, "target_pursuit.time_limit_s", 8.0, 0.1, 120.0);
-  r.Resolve(t, &T::jitter_mm, &T::set_jitter_mm, "target_pursuit.jitter_mm", 60.0, 0.0, 150.0);
-  r.Resolve(t, &T::jitter_deg, &T::set_jitter_deg, "target_pursuit.jitter_deg", 20.0, 0.0, 45.0);
+  r.Resolve(t, &T::has_jitter_mm, &T::jitter_mm, &T::set_jitter_mm, "target_pursuit.jitter_mm", 60.0, 0.0, 150.0);
+  r.Resolve(t, &T::has_jitter_deg, &T::jitter_deg, &T::set_jitter_deg, "target_pursuit.jitter_deg", 20.0, 0.0, 45.0);
 }
 
 // Runs per test: one per start and heading.

@@ -3,9 +3,19 @@
 
 namespace cgnp::sim {
 
-// The physical settings of the simulated platform, with defaults filled in (see
-// common/proto/scenario.proto for what each means and worker/scenarios/scenario_config.cc
-// for the defaults and their reasons).
+// The physical settings of the simulated platform (common/proto/scenario.proto says what
+// each means). Its initial values are the platform's defaults, their one home: a scenario's
+// unset fields take them (worker/scenarios/scenario_config.cc, which checks the ranges).
+//
+// The figures are those of a typical MiroSot robot: 0.5 kg, wheels 60 mm apart. The top
+// speed, 1 m/s, is calibrated (the thesis states none): at 1.5 m/s Appendix B's spin nodes
+// overshoot and its robots oscillate 15 deg about the ball. Wheel speeds are set, not
+// accelerated to (the thesis's nodes "set the wheel speeds" and it names no acceleration):
+// 100 m/s^2 reaches any command within one 1/60 s step. Calibrated against the thesis's own
+// networks (docs/CALIBRATION.md): at the former 6 m/s^2 its keeper (Appendix D) saved 46% and
+// its Goal Defending (C) 90%. Drag: the thesis's strength 2.0 as the robots' velocity decay
+// per second; the ball's 0.25 per second, so that the slowest shot (0.6 m/s) from the
+// farthest start still crosses the goal line (a test holds this).
 struct PlatformSettings {
   double top_speed_mm_s = 1000;
   double acceleration_mm_s2 = 100000;
@@ -15,11 +25,16 @@ struct PlatformSettings {
   double ball_drag_per_s = 0.25;
   double angular_damping = 0.1;
   int control_period_steps = 1;
-  double keeper_line_mm = 75;   // from the goal line
+  // From the goal line. 75 mm: through the middle of the goal area (Sections 1, 7.3.1,
+  // 7.4.1, 7.4.4 put the keeper in it); 7.4.2 puts it in front of the goal area (187.5 mm
+  // for a 75 mm robot).
+  double keeper_line_mm = 75;
   // The interception point while the ball does not head for the keeper line.
   enum class Interception { kBallLevel, kRobotPoint, kUndefined };
   Interception interception = Interception::kBallLevel;
   bool intercept_angle_unwrapped = false;
+
+  bool operator==(const PlatformSettings&) const = default;
 };
 
 }  // namespace cgnp::sim
