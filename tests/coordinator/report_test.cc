@@ -5,7 +5,6 @@
 // evaluation, the reports. Unit tests of the DOT writer and the CSV reader follow.
 #include <cstdio>
 #include <filesystem>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -60,6 +59,53 @@ int Count(const std::string& text, const std::string& needle) {
   int n = 0;
   for (size_t at = text.find(needle); at != std::string::npos; at = text.find(needle, at + needle.size())) ++n;
   return n;
+}
+
+// The line of `text` that starts with `prefix`; "" when none does.
+std::string LineStartingWith(const std::string& text, const std::string& prefix) {
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind(prefix, 0) == 0) return line;
+  return "";
+}
+
+// A Markdown table row's cells, trimmed: "| a | b |" gives {"a", "b"}.
+std::vector<std::string> Cells(const std::string& row) {
+  std::vector<std::string> cells;
+  std::istringstream in(row.rfind("|", 0) == 0 ? row.substr(1) : row);
+  for (std::string cell; std::getline(in, cell, '|');) {
+    const size_t first = cell.find_first_not_of(' '), last = cell.find_last_not_of(' ');
+    cells.push_back(first == std::string::npos ? "" : cell.substr(first, last - first + 1));
+  }
+  return cells;
+}
+
+// Whether `text` is `before`, a decimal number ("99.5"), then `after`.
+bool DecimalBetween(const std::string& text, const std::string& before, const std::string& after) {
+  if (text.size() <= before.size() + after.size() || text.rfind(before, 0) != 0 || !text.ends_with(after)) return false;
+  const std::string number = text.substr(before.size(), text.size() - before.size() - after.size());
+  return number.find_first_not_of("0123456789.") == std::string::npos;
+}
+
+// A save-rate target's verdict as the pipeline report words it: "yes (+0.4 points)" or
+// "no: 0.6 points short (6 more saves of 1000)".
+bool IsSaveRateVerdict(const std::string& cell) {
+  if (DecimalBetween(cell, "yes (+", " points)")) return true;
+  const size_t split = cell.find(" points short (");
+  return split != std::string::npos && DecimalBetween(cell.substr(0, split), "no: ", "") &&
+         DecimalBetween(cell.substr(split), " points short (", " more saves of 1000)");
+}
+
+// The attributes of node `id` in a DOT text: what stands between "[" and "];" on the line
+// that declares it ("  n6 [label=..., style=dashed];"); "" when no line does.
+std::string DotNodeAttributes(const std::string& dot, const std::string& id) {
+  std::istringstream in(dot);
+  for (std::string line; std::getline(in, line);) {
+    const std::string declared = line.substr(std::min(line.find_first_not_of(" \t"), line.size()));
+    if (declared.rfind(id + " [", 0) == 0 && declared.ends_with("];"))
+      return declared.substr(id.size() + 2, declared.size() - id.size() - 4);
+  }
+  return "";
 }
 
 // Every connection of the network and its nested networks.
@@ -224,8 +270,13 @@ TEST_F(StageReportTest, PipelineReportHasAResultsRowForTheStage) {
   ASSERT_TRUE(Succeeded(run));
   const std::string md = ReadAll(dir_->path() / "report.md");
   EXPECT_NE(md.find("| stage | ours (held-out) | thesis | target | met? |"), std::string::npos) << md;
-  const std::regex row(R"(\| \[Goal Defending\]\(defending/report\.md\) \(`defending`\) \| [0-9.]+% saves of 1000 .*\| 99\.1%.* \| ≥ 99% saves \| (yes \(\+[0-9.]+ points\)|no: [0-9.]+ points short \([0-9]+ more saves of 1000\)) \|)");
-  EXPECT_TRUE(std::regex_search(md, row)) << md;
+  const std::vector<std::string> row = Cells(LineStartingWith(md, "| [Goal Defending](defending/report.md) (`defending`) |"));
+  ASSERT_EQ(row.size(), 5u) << md;
+  const std::string ours = row[1].substr(0, row[1].find("% saves of 1000 "));
+  EXPECT_TRUE(ours.size() < row[1].size() && DecimalBetween(ours, "", "")) << row[1];
+  EXPECT_EQ(row[2].rfind("99.1%", 0), 0u) << row[2];
+  EXPECT_EQ(row[3], "\u2265 99% saves");
+  EXPECT_TRUE(IsSaveRateVerdict(row[4])) << row[4];
   EXPECT_NE(md.find("Total training wall time"), std::string::npos);
   EXPECT_NE(md.find("](defending/fitness.png)"), std::string::npos);
   EXPECT_NE(md.find("](defending/episode.png)"), std::string::npos);
@@ -303,12 +354,12 @@ TEST(NetworkDotTest, NestedNetworksAreClustersAndUnreachedNodesGrey) {
   EXPECT_EQ(dot.rfind("digraph", 0), 0u);
   EXPECT_EQ(Count(dot, "subgraph cluster_"), 3);
   EXPECT_EQ(Count(dot, "class=\"connection\""), Connections(*network));
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(dot, m, std::regex(R"(\n\s*n6 \[([^\n]*)\];)"))) << dot;
-  EXPECT_NE(m[1].str().find("dashed"), std::string::npos) << m[1];
-  EXPECT_NE(m[1].str().find("#9a9a9a"), std::string::npos) << m[1];
-  ASSERT_TRUE(std::regex_search(dot, m, std::regex(R"(\n\s*n1 \[([^\n]*)\];)"))) << dot;
-  EXPECT_EQ(m[1].str().find("dashed"), std::string::npos) << m[1];
+  const std::string unreached = DotNodeAttributes(dot, "n6"), reached = DotNodeAttributes(dot, "n1");
+  ASSERT_FALSE(unreached.empty()) << dot;
+  EXPECT_NE(unreached.find("dashed"), std::string::npos) << unreached;
+  EXPECT_NE(unreached.find("#9a9a9a"), std::string::npos) << unreached;
+  ASSERT_FALSE(reached.empty()) << dot;
+  EXPECT_EQ(reached.find("dashed"), std::string::npos) << reached;
   EXPECT_NE(dot.find("FuzzyLogic"), std::string::npos);
   EXPECT_NE(dot.find("label=\"start\""), std::string::npos);
 }

@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
-#include <regex>
 #include <thread>
 
 #include "dds/messages.h"
@@ -19,6 +18,15 @@ using std::chrono::seconds;
 // CYCLONEDDS_URI for identity `name` of the security folder `security`, on loopback.
 std::string SecuredUri(const std::string& security, const std::string& name) {
   return "file://" + LoopbackConfig() + ",file://" + security + "/" + name + ".xml";
+}
+
+// The run id in the coordinator's log line "run <id> published (...)"; "" before it.
+std::string PublishedRunId(const std::string& log) {
+  for (size_t at = log.find("run "); at != std::string::npos; at = log.find("run ", at + 1)) {
+    const size_t id = at + 4, end = log.find_first_of(" \t\n", id);
+    if (end != std::string::npos && end > id && log.compare(end, 10, " published") == 0) return log.substr(id, end - id);
+  }
+  return "";
 }
 
 class SecurityTest : public ::testing::Test {
@@ -69,9 +77,8 @@ TEST_F(SecurityTest, AnIdentityOfAnotherCaGetsNoTaskAndNoResultIn) {
   const std::string log = dir_ / "coordinator.log";
   Process coordinator = Coordinator(config, dir_ / "out");
   ASSERT_TRUE(WaitFor([&] { return FileContains(log, " published ("); }, seconds(60))) << ReadText(log);
-  std::smatch run;
-  const std::string text = ReadText(log);
-  ASSERT_TRUE(std::regex_search(text, run, std::regex("run (\\S+) published")));
+  const std::string run_id = PublishedRunId(ReadText(log));
+  ASSERT_FALSE(run_id.empty()) << ReadText(log);
 
   // From this process, as the rogue identity: results for the run's first 500 tasks, every
   // fitness absurd, over and over until the run ends.
@@ -79,7 +86,7 @@ TEST_F(SecurityTest, AnIdentityOfAnotherCaGetsNoTaskAndNoResultIn) {
   dds::Entity participant = dds::CreateParticipant(TestDomain());
   dds::Entity topic = dds::CreateTopic(participant.get(), dds::TopicKind::kResults);
   dds::Entity writer = dds::CreateWriter(participant.get(), topic.get(), dds::TopicKind::kResults);
-  dds::ResultBatchMsg forged{run[1], "worker1", {}};
+  dds::ResultBatchMsg forged{run_id, "worker1", {}};
   for (std::uint64_t id = 1; id <= 500; ++id) forged.results.push_back({id, true, 1e9, "", 0.001, {}});
   while (coordinator.running()) {
     dds::Write(writer.get(), forged);
