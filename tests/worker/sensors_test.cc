@@ -50,6 +50,27 @@ TEST(SensorsTest, InterceptionFollowsTheBallsPath) {
   EXPECT_DOUBLE_EQ(Interception(Point{0, 50}, Point{1000, 500}).y, 50);
 }
 
+TEST(SensorsTest, TheInterceptionPointMayLieBeyondTheLinesEndsWhereThePlatformSays) {
+  // A ball 600 mm in front of the line, heading for it at 1:2: it crosses 300 mm north.
+  const Point ball{field::kKeeperLineX + 600, 0}, velocity{-1000, 500};
+  EXPECT_DOUBLE_EQ(Interception(ball, velocity).y, field::kKeeperLineHalfLength);
+  EXPECT_NEAR(Interception(ball, velocity, field::kKeeperLineX, 400).y, 300, 1e-9);
+  EXPECT_DOUBLE_EQ(Interception(ball, velocity, field::kKeeperLineX, 250).y, 250);
+
+  // The robot's variables follow the setting: a keeper on the line's north end.
+  for (const double half_width : {200.0, 400.0}) {
+    PlatformSettings platform;
+    platform.interception_half_width_mm = half_width;
+    SoccerWorld world(platform);
+    world.AddRobot(Pose{field::kKeeperLineX, 200, 90});
+    world.AddBall(ball.x, ball.y, /*sensor=*/false, 0);   // a moving ball
+    world.ball(0).SetLinearVelocity(ToUnits(velocity.x, velocity.y));
+    const RobotEnvironment env(world, 0, 0);
+    EXPECT_NEAR(env.Read(var::kLeftGoalInterceptDistance, pb::TARGET_BALL), half_width == 200 ? 0 : 100, 1e-3)
+        << "half width " << half_width;
+  }
+}
+
 TEST(SensorsTest, RobotEnvironmentReadsTheWorld) {
   SoccerWorld world(PlatformSettings{});
   world.AddRobot(Pose{field::kKeeperLineX + 100, 0, 90});

@@ -33,6 +33,9 @@ struct PlatformSettings {
   enum class Interception { kBallLevel, kRobotPoint, kUndefined };
   Interception interception = Interception::kBallLevel;
   bool intercept_angle_unwrapped = false;
+  // The interception point is clamped to this distance from the centre line: the goal
+  // mouth's half width, the keeper line's own ends.
+  double interception_half_width_mm = 200;
 
   bool operator==(const PlatformSettings&) const = default;
 };

@@ -35,10 +35,10 @@ bool HeadsForLine(const Point& ball, const Point& velocity, double line_x) {
   return velocity.x < -1.0 && ball.x > line_x;
 }
 
-Point Interception(const Point& ball, const Point& velocity, double line_x) {
+Point Interception(const Point& ball, const Point& velocity, double line_x, double half_width) {
   double y = ball.y;
   if (HeadsForLine(ball, velocity, line_x)) y = ball.y + velocity.y * (line_x - ball.x) / velocity.x;
-  return NearestKeeperLinePoint(Point{line_x, y}, line_x);
+  return Point{line_x, std::clamp(y, -half_width, half_width)};
 }
 
 }  // namespace sensing
@@ -68,11 +68,12 @@ Point RobotEnvironment::BallVelocity() const {
 // the ball does not head for the line.
 std::optional<Point> RobotEnvironment::InterceptionPoint(const Point& robot) const {
   const Point ball = BallPosition(), velocity = BallVelocity();
-  if (sensing::HeadsForLine(ball, velocity, line_x_)) return sensing::Interception(ball, velocity, line_x_);
+  const double half_width = world_.platform().interception_half_width_mm;
+  if (sensing::HeadsForLine(ball, velocity, line_x_)) return sensing::Interception(ball, velocity, line_x_, half_width);
   switch (world_.platform().interception) {
     case PlatformSettings::Interception::kRobotPoint: return sensing::NearestKeeperLinePoint(robot, line_x_);
     case PlatformSettings::Interception::kUndefined: return std::nullopt;
-    default: return sensing::Interception(ball, velocity, line_x_);
+    default: return sensing::Interception(ball, velocity, line_x_, half_width);
   }
 }
 

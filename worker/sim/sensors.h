@@ -27,9 +27,11 @@ double KeeperLineX(const PlatformSettings& platform);
 Point NearestKeeperLinePoint(const Point& p, double line_x = field::kKeeperLineX);
 // Whether the ball moves towards the keeper line at `line_x` and has not yet passed it.
 bool HeadsForLine(const Point& ball, const Point& ball_velocity, double line_x = field::kKeeperLineX);
-// Where the ball's path crosses the keeper line: the crossing, clamped to the line, while
-// the ball heads for it; otherwise the line's point level with the ball.
-Point Interception(const Point& ball, const Point& ball_velocity, double line_x = field::kKeeperLineX);
+// Where the ball's path crosses the keeper line: the crossing while the ball heads for it,
+// otherwise the line's point level with the ball; either clamped to `half_width` from the
+// centre line (by default the line's own ends).
+Point Interception(const Point& ball, const Point& ball_velocity, double line_x = field::kKeeperLineX,
+                   double half_width = field::kKeeperLineHalfLength);
 }  // namespace sensing
 
 // The environment of one robot in a SoccerWorld: fills the registry's variables from the
