@@ -37,9 +37,7 @@
 // domains D .. D+3 (--domain D, default 210; all within 200..219). Worker and echo logs go
 // to a temporary folder, kept and named when something fails. --quick makes every part tiny
 // (for ctest's smoke run, a few seconds). A full run takes under a minute on two cores.
-#include <fcntl.h>
 #include <sys/resource.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>

@@ -1,11 +1,7 @@
 // Tests of the cgnp-worker command line: the real binary (CGNP_WORKER_BIN) is run as a child
 // process, its stdout, stderr and exit status checked. Every test works in a fresh temporary
 // folder that is removed at the end.
-#include <fcntl.h>
-#include <spawn.h>
 #include <stdlib.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>

@@ -3,11 +3,7 @@
 // person needs to see: the field, the twelve wall shapes, the ball's orange trail and the
 // robot's blue one, with many points where the robot drove curves. Every test works in a
 // fresh temporary folder that is removed at the end.
-#include <fcntl.h>
-#include <spawn.h>
 #include <stdlib.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
