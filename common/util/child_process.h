@@ -30,7 +30,7 @@ inline const std::string kSameAsStdout = "&1";
 // open) is an error of the constructor, never an exit status: std::system_error names the
 // program and the reason. The object owns the child: when it goes, a child still running
 // is killed (SIGCONT then SIGKILL, to its whole group when it leads one) and reaped, so
-// nothing outlives its owner by accident; Release() gives that up.
+// nothing outlives its owner by accident.
 class ChildProcess {
  public:
   ChildProcess(const std::vector<std::string>& argv, const ChildOptions& options = {});
@@ -55,8 +55,6 @@ class ChildProcess {
   int Stop(std::chrono::steady_clock::time_point deadline);
   // SIGCONT and SIGKILL (a stopped child gets the kill too); reaps it.
   void Kill();
-  // The child is no longer this object's to end.
-  void Release() { pid_ = -1; }
 
  private:
   int Status() const;
