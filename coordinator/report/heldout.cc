@@ -128,9 +128,4 @@ nlohmann::json HeldoutJson(Stage stage, const pb::Scenario& scenario, std::uint6
   return out;
 }
 
-nlohmann::json EvaluateHeldout(Stage stage, const pb::Scenario& scenario,
-                               const std::vector<HeldoutController>& controllers, std::uint64_t seed) {
-  return HeldoutJson(stage, scenario, seed, controllers, EvaluateControllers(scenario, controllers, seed));
-}
-
 }  // namespace cgnp::report

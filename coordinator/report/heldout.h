@@ -85,10 +85,6 @@ std::vector<nlohmann::json> EvaluateControllers(const pb::Scenario& scenario,
 nlohmann::json HeldoutJson(Stage stage, const pb::Scenario& scenario, std::uint64_t seed,
                            const std::vector<HeldoutController>& controllers, const std::vector<nlohmann::json>& results);
 
-// EvaluateControllers, then HeldoutJson.
-nlohmann::json EvaluateHeldout(Stage stage, const pb::Scenario& scenario,
-                               const std::vector<HeldoutController>& controllers, std::uint64_t seed);
-
 }  // namespace cgnp::report
 
 #endif  // CGNP_COORDINATOR_REPORT_HELDOUT_H_
