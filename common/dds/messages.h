@@ -65,6 +65,15 @@ struct ResultBatchMsg {
   bool operator==(const ResultBatchMsg&) const = default;
 };
 
+// A worker's capacity (WorkerStatusMsg::capacity: tasks per run it takes at once) when none
+// is set: this many per evaluation thread. The worker service advertises it; the dispatch
+// benchmark reports it.
+inline constexpr int kTaskCapacityPerThread = 32;
+// `capacity` when set (> 0), else kTaskCapacityPerThread x `threads`.
+inline int TaskCapacity(int capacity, int threads) {
+  return capacity > 0 ? capacity : kTaskCapacityPerThread * threads;
+}
+
 struct WorkerStatusMsg {
   std::string worker_id = {};
   std::string host = {};

@@ -573,7 +573,7 @@ std::vector<DispatchRow> RunDispatchSet(const Options& o, const Setup& setup, co
     DdsDispatcher dispatcher(participant.get(), setup.plan.definition, settings, nullptr);
     WarmUp(dispatcher, workers, o.workers, genomes, next_id, 256);
     DispatchRow row;
-    row.capacity = capacity > 0 ? capacity : 32 * o.worker_threads;
+    row.capacity = dds::TaskCapacity(capacity, o.worker_threads);
     row.default_capacity = capacity == 0;
     row.batch_size = static_cast<int>(settings.batch_size());
     const nlohmann::json before = dispatcher.Counters();
@@ -734,7 +734,10 @@ int RunBenchmark(Options o) {
       for (const DispatchRow& r : rows) {
         const auto key = in_flight(r.capacity, r.batch_size);
         const double ref = raw_rate(key);
-        t.Add({std::to_string(r.capacity) + (r.default_capacity ? " (default, 32 x threads)" : " (--capacity)"),
+        const std::string capacity_source =
+            r.default_capacity ? " (default, " + std::to_string(dds::kTaskCapacityPerThread) + " x threads)"
+                               : " (--capacity)";
+        t.Add({std::to_string(r.capacity) + capacity_source,
                std::to_string(r.batch_size) + (r.batch_size == static_cast<int>(setup.plan.config.dispatch().batch_size())
                                                    ? " (default)" : ""),
                Thousands(r.tasks_per_s),

@@ -85,7 +85,7 @@ class WorkerService {
 
   const std::string& worker_id() const { return options_.worker_id; }
   const std::string& dds_config() const { return dds_config_; }
-  int capacity() const { return options_.capacity > 0 ? options_.capacity : 32 * options_.threads; }
+  int capacity() const { return dds::TaskCapacity(options_.capacity, options_.threads); }
 
   // True when Run() returned with evaluation threads still busy (a hung or long evaluation):
   // the caller should end the process with _exit rather than run static destructors under
