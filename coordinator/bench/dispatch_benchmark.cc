@@ -505,10 +505,10 @@ Setup LoadSetup(const Options& o) {
   return s;
 }
 
-std::vector<Genome> DrawGenomes(const std::vector<GeneInfo>& genes, int n, std::uint64_t seed, bool distinct) {
-  GaParameters parameters;
-  parameters.population = n;
-  SimpleGa ga(genes, parameters);
+// `n` genomes of the first populations of the plan's GA (its resolved settings, population n).
+std::vector<Genome> DrawGenomes(const Setup& setup, int n, std::uint64_t seed, bool distinct) {
+  const pb::GaSettings& settings = setup.plan.config.ga();
+  SimpleGa ga(setup.genes, GaParameters{n, settings.p_crossover(), settings.p_mutation(), settings.elitism()});
   Random random(seed);
   std::vector<Genome> out;
   std::set<Genome> seen;
@@ -673,7 +673,7 @@ int RunBenchmark(Options o) {
                 UsableCores(), config_line.c_str(), o.domain, o.domain + 3);
     std::printf("template %s: %zu genes; load average before: %s\n\n", setup.plan.definition.network().name().c_str(),
                 setup.genes.size(), LoadAverage().c_str());
-    const std::vector<Genome> task_genomes = DrawGenomes(setup.genes, std::min(o.tasks, 20000), o.seed, false);
+    const std::vector<Genome> task_genomes = DrawGenomes(setup, std::min(o.tasks, 20000), o.seed, false);
 
     // Part 1. Beside the round trips of single samples, the rates with as many samples of
     // as many tasks in flight as each dispatch measurement of part 2 has: capacity c per
@@ -781,7 +781,7 @@ int RunBenchmark(Options o) {
       if (!scenario.has_goal_defending()) throw InputError(o.scenario + ": not a Goal Defending scenario");
       scenario.mutable_goal_defending()->set_shots(o.shots);
       *plan.definition.mutable_scenario() = ResolveScenario(scenario, o.scenario);
-      const std::vector<Genome> genomes = DrawGenomes(setup.genes, o.genomes, o.seed + 1, true);
+      const std::vector<Genome> genomes = DrawGenomes(setup, o.genomes, o.seed + 1, true);
       std::printf("3. Efficiency: %d distinct random genomes, Goal Defending at %d shots (%s, %s)\n", o.genomes,
                   o.shots, std::filesystem::path(o.config).filename().c_str(),
                   std::filesystem::path(o.scenario).filename().c_str());
@@ -796,7 +796,7 @@ int RunBenchmark(Options o) {
       InProcessEvaluator in_process(plan.definition, 2, settings.max_task_failures(), nullptr);
       std::uint64_t next_id = 1;
       // Warm-up: a few other genomes through both.
-      const std::vector<Genome> warm = DrawGenomes(setup.genes, 4, o.seed + 2, true);
+      const std::vector<Genome> warm = DrawGenomes(setup, 4, o.seed + 2, true);
       WarmUp(dispatcher, workers, o.workers, warm, next_id, warm.size());
       in_process.EvaluateAll(Tasks(warm, next_id, warm.size()));
 

@@ -9,11 +9,13 @@
 
 namespace cgnp {
 
+// A SimpleGa's settings, all to be given: their defaults live in the config resolution
+// (training_config.cc's ResolveGa), which fills the GaSettings they are taken from.
 struct GaParameters {
-  int population = 120;
-  double p_crossover = 0.6;
-  double p_mutation = 0.08;
-  bool elitism = true;
+  int population = 0;
+  double p_crossover = 0;
+  double p_mutation = 0;
+  bool elitism = false;
 };
 
 // The operators a SimpleGa breeds and keeps elites with.

@@ -16,11 +16,10 @@ std::vector<GeneInfo> ThreeGenes() {
           GeneInfo{"c", AlleleSet::Integers(-5, 5)}};
 }
 
-SimpleGa Ga(int population) {
-  GaParameters p;
-  p.population = population;
-  return SimpleGa(ThreeGenes(), p);
-}
+// The thesis's settings (pCrossover 0.6, pMutation 0.08, elitism) with `population`.
+GaParameters Thesis(int population) { return GaParameters{population, 0.6, 0.08, true}; }
+
+SimpleGa Ga(int population) { return SimpleGa(ThreeGenes(), Thesis(population)); }
 
 std::vector<Individual> WithFitness(const std::vector<Genome>& genomes) {
   std::vector<Individual> out;
@@ -75,7 +74,7 @@ TEST(SimpleGaTest, ElitismKeepsThePreviousBestInPlaceOfTheNewWorst) {
 }
 
 TEST(SimpleGaTest, WithoutElitismTheOffspringAreTheNextPopulation) {
-  GaParameters p;
+  GaParameters p = Thesis(120);
   p.elitism = false;
   SimpleGa ga(ThreeGenes(), p);
   Random unused(1);
