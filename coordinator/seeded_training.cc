@@ -146,7 +146,7 @@ int RunSeededTraining(const TrainOptions& options) {
     const std::string binary = options.worker_binary.empty() ? LocalWorkers::DefaultBinary() : options.worker_binary;
     workers = std::make_unique<LocalWorkers>(binary, options.local_workers, options.domain, options.dds_config);
   }
-  const int threads = options.threads > 0 ? options.threads : UsableCores();
+  const int threads = ThreadsOrUsableCores(options.threads);
   const int threads_each = std::max(1, threads / options.seeds);
   std::vector<ChildProcess> children;
   for (size_t i = 0; i < seeds.size(); ++i) {

@@ -117,7 +117,7 @@ int RunTrain(const TrainOptions& options) {
   std::unique_ptr<Evaluator> evaluator;
   ProgressSink* progress = &console;
   if (options.in_process) {
-    const int threads = options.threads > 0 ? options.threads : UsableCores();
+    const int threads = ThreadsOrUsableCores(options.threads);
     spdlog::info("evaluating in this process on {} threads", threads);
     evaluator = std::make_unique<InProcessEvaluator>(plan.definition, threads,
                                                      plan.config.dispatch().max_task_failures(), &g_interrupted);

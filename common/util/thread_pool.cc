@@ -94,4 +94,6 @@ int UsableCores() {
   return std::max(1, cores);
 }
 
+int ThreadsOrUsableCores(int threads) { return threads > 0 ? threads : UsableCores(); }
+
 }  // namespace cgnp

@@ -44,6 +44,9 @@ class ThreadPool {
 // (cgroup v2 cpu.max, or v1 cfs_quota/period) when that is smaller. At least 1.
 int UsableCores();
 
+// A --threads flag's value: `threads` when set (> 0), else UsableCores().
+int ThreadsOrUsableCores(int threads);
+
 }  // namespace cgnp
 
 #endif  // CGNP_UTIL_THREAD_POOL_H_

@@ -185,7 +185,7 @@ std::vector<CaseResult> RunCases(const std::vector<const Case*>& cases, const Ca
     results[i] = {cases[i], std::vector<double>(seeds.size()), std::vector<double>(seeds.size())};
   }
   {
-    ThreadPool pool(o.threads > 0 ? o.threads : UsableCores());
+    ThreadPool pool(ThreadsOrUsableCores(o.threads));
     for (size_t i = 0; i < cases.size(); ++i)
       for (size_t k = 0; k < seeds.size(); ++k)
         pool.Submit([&, i, k] {
