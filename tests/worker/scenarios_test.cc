@@ -12,6 +12,7 @@
 #include "scenarios/goal_defending.h"
 #include "scenarios/goal_keeper.h"
 #include "scenarios/scenario_config.h"
+#include "scenarios/scenario_types.h"
 #include "scenarios/shot_player.h"
 #include "scenarios/shot_scenarios.h"
 #include "scenarios/shots.h"
@@ -272,6 +273,26 @@ TEST(KeeperEpisodesTest, EpisodeZeroStartsWhereTheKeeperAlwaysStarted) {
   const sim::Pose second = KeeperEpisodeStart(17, 1), third = KeeperEpisodeStart(17, 2);
   EXPECT_NE(second.x_mm, third.x_mm);
   EXPECT_LT(second.x_mm, -sim::field::kHalfLength / 2 + 1e-9);   // in the left quarter
+}
+
+// The registry's handles for --shots and calibrate's --shot: both on every scenario with
+// shots, neither elsewhere, and each reaching its own scenario's message.
+TEST(ScenariosTest, TheShotScenariosGiveTheirShotsAndShotDistributionToTheFlags) {
+  for (const ScenarioType* type : ScenarioTypes())
+    EXPECT_EQ(static_cast<bool>(type->set_shots), static_cast<bool>(type->mutable_shot)) << type->name;
+  for (const char* name : {"goal_defending", "goal_keeper", "target_pursuit", "target_rotation"}) {
+    pb::Scenario s = Scenario(name);
+    const ScenarioType* type = FindScenarioType(s.kind_case());
+    ASSERT_NE(type, nullptr) << name;
+    const bool shots = s.has_goal_defending() || s.has_goal_keeper();
+    EXPECT_EQ(static_cast<bool>(type->mutable_shot), shots) << name;
+    if (!shots) continue;
+    type->set_shots(s, 17);
+    type->mutable_shot(s)->set_max_speed_mm_s(777);
+    const auto& kind = s.has_goal_defending() ? s.goal_defending().shot() : s.goal_keeper().shot();
+    EXPECT_EQ(kind.max_speed_mm_s(), 777) << name;
+    EXPECT_EQ(s.has_goal_defending() ? s.goal_defending().shots() : s.goal_keeper().shots(), 17) << name;
+  }
 }
 
 }  // namespace

@@ -13,12 +13,18 @@
 #include <string>
 #include <vector>
 
+#include <google/protobuf/descriptor.h>
+#include <google/protobuf/message.h>
 #include <nlohmann/json.hpp>
 
 #include "cgnp/network_io.h"
 #include "cgnp/thesis_networks.h"
 #include "scenarios/evaluation.h"
 #include "scenarios/scenario_config.h"
+#include "scenarios/scenario_types.h"
+#include "scenarios/shot_scenarios.h"
+#include "scenarios/target_pursuit.h"
+#include "scenarios/target_rotation.h"
 #include "util/input_error.h"
 #include "util/flag_checks.h"
 #include "util/text_proto.h"
@@ -35,7 +41,7 @@ struct Case {
   std::string name;
   std::string network;
   std::string scenario;
-  std::string measure;   // "fitness" or a metric of the evaluation
+  std::string measure;   // kFitness or a metric of the evaluation
   std::string detail;    // a second metric, printed beside it ("" for none)
   double thesis;
   std::string thesis_text;
@@ -47,20 +53,20 @@ struct Case {
 // Section 7.4.3 did by hand (configs/networks/appendix_d_*.textproto).
 const std::vector<Case>& Cases() {
   static const std::vector<Case> cases = {
-      {"fuzzy engine alone", "networks/fuzzy_pursuit.textproto", "scenarios/target_pursuit.textproto", "fitness",
-       "reached_share", 0.6539, "0.6539"},
-      {ThesisNetworkOf("appendix_a_pursuit").name, ThesisNetworkOf("appendix_a_pursuit").path, "scenarios/target_pursuit.textproto", "fitness",
-       "reached_share", 0.7394, "0.7394"},
+      {"fuzzy engine alone", "networks/fuzzy_pursuit.textproto", "scenarios/target_pursuit.textproto", kFitness,
+       pursuit_metric::kReachedShare, 0.6539, "0.6539"},
+      {ThesisNetworkOf("appendix_a_pursuit").name, ThesisNetworkOf("appendix_a_pursuit").path, "scenarios/target_pursuit.textproto", kFitness,
+       pursuit_metric::kReachedShare, 0.7394, "0.7394"},
       {ThesisNetworkOf("appendix_b_rotation").name, ThesisNetworkOf("appendix_b_rotation").path, "scenarios/target_rotation.textproto",
-       "fitness", "final_abs_angle_deg_mean", 12.349, "GA 12.349, HC 13.8176"},
+       kFitness, rotation_metric::kFinalAngle, 12.349, "GA 12.349, HC 13.8176"},
       {ThesisNetworkOf("appendix_c_defending").name, ThesisNetworkOf("appendix_c_defending").path, "scenarios/goal_defending.textproto",
-       "save_rate", "goals", 0.991, "0.991", 0.97},
+       shot_metric::kSaveRate, shot_metric::kGoals, 0.991, "0.991", 0.97},
       {ThesisNetworkOf("appendix_d_as_saved").name, ThesisNetworkOf("appendix_d_as_saved").path, "scenarios/goal_keeper_thesis.textproto",
-       "save_rate", "timeouts", 0.91, "0.91"},
+       shot_metric::kSaveRate, shot_metric::kTimeouts, 0.91, "0.91"},
       {ThesisNetworkOf("appendix_d_with_targets").name, ThesisNetworkOf("appendix_d_with_targets").path,
-       "scenarios/goal_keeper_thesis.textproto", "save_rate", "timeouts", 0.91, "0.91"},
+       "scenarios/goal_keeper_thesis.textproto", shot_metric::kSaveRate, shot_metric::kTimeouts, 0.91, "0.91"},
       {ThesisNetworkOf("appendix_d_reduced").name, ThesisNetworkOf("appendix_d_reduced").path, "scenarios/goal_keeper_thesis.textproto",
-       "save_rate", "timeouts", 0.91, "0.91", 0.85},
+       shot_metric::kSaveRate, shot_metric::kTimeouts, 0.91, "0.91", 0.85},
   };
   return cases;
 }
@@ -131,30 +137,34 @@ Message Override(const std::string& text, const std::string& flag) {
   return message;
 }
 
+// Merges `text` (a `Kind`, the flag's) into the scenario's kind message when that is a `Kind`
+// (the text is parsed only then).
+template <typename Kind>
+void MergeIntoKind(pb::Scenario& s, const std::string& text, const std::string& flag) {
+  const google::protobuf::Reflection* reflection = s.GetReflection();
+  const google::protobuf::FieldDescriptor* kind =
+      reflection->GetOneofFieldDescriptor(s, pb::Scenario::descriptor()->FindOneofByName("kind"));
+  if (kind == nullptr || kind->message_type() != Kind::descriptor()) return;
+  reflection->MutableMessage(&s, kind)->MergeFrom(Override<Kind>(text, flag));
+}
+
 // The case's scenario with the overrides merged in, resolved again so that a value out of
 // range is an input error naming the flag.
 pb::Scenario ScenarioFor(const Case& c, const CalibrateOptions& o, const std::string& dir) {
   pb::Scenario s = LoadScenario(dir + "/" + c.scenario);
+  const ScenarioType* type = FindScenarioType(s.kind_case());   // resolved: one is set
   s.mutable_platform()->MergeFrom(Override<pb::Platform>(o.platform, "--platform"));
   const auto shot = Override<pb::ShotDistribution>(o.shot, "--shot");
-  if (s.has_goal_defending()) {
-    s.mutable_goal_defending()->mutable_shot()->MergeFrom(shot);
-    if (o.shots > 0) s.mutable_goal_defending()->set_shots(o.shots);
-  }
-  if (s.has_goal_keeper()) {
-    s.mutable_goal_keeper()->mutable_shot()->MergeFrom(shot);
-    if (o.shots > 0) s.mutable_goal_keeper()->set_shots(o.shots);
-  }
-  if (s.has_target_pursuit())
-    s.mutable_target_pursuit()->MergeFrom(Override<pb::TargetPursuit>(o.pursuit, "--pursuit"));
-  if (s.has_target_rotation())
-    s.mutable_target_rotation()->MergeFrom(Override<pb::TargetRotation>(o.rotation, "--rotation"));
+  if (type->mutable_shot) type->mutable_shot(s)->MergeFrom(shot);
+  if (type->set_shots && o.shots > 0) type->set_shots(s, o.shots);
+  MergeIntoKind<pb::TargetPursuit>(s, o.pursuit, "--pursuit");
+  MergeIntoKind<pb::TargetRotation>(s, o.rotation, "--rotation");
   return ResolveScenario(s, "--platform/--shot/--pursuit/--rotation");
 }
 
 double Measure(const Evaluation& e, const std::string& name) {
   if (name.empty()) return kNone;
-  if (name == "fitness") return e.fitness;
+  if (name == kFitness) return e.fitness;
   const auto it = e.metrics.find(name);
   return it == e.metrics.end() ? kNone : it->second;
 }

@@ -115,6 +115,7 @@ ScenarioType MakeType() {
   type.resolve = &Resolve;
   type.size = [](const pb::Scenario& s) { return ScenarioSize{shot_metric::kShots, s.goal_defending().shots()}; };
   type.set_shots = [](pb::Scenario& s, int shots) { s.mutable_goal_defending()->set_shots(shots); };
+  type.mutable_shot = [](pb::Scenario& s) { return s.mutable_goal_defending()->mutable_shot(); };
   type.describe = &Describe;
   type.results = &ShotResults;
   type.episode = &Episode;

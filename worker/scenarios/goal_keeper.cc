@@ -179,6 +179,7 @@ ScenarioType MakeType() {
   type.resolve = &Resolve;
   type.size = [](const pb::Scenario& s) { return ScenarioSize{shot_metric::kShots, s.goal_keeper().shots()}; };
   type.set_shots = [](pb::Scenario& s, int shots) { s.mutable_goal_keeper()->set_shots(shots); };
+  type.mutable_shot = [](pb::Scenario& s) { return s.mutable_goal_keeper()->mutable_shot(); };
   type.set_episode_shots = [](pb::Scenario& s, int shots) { s.mutable_goal_keeper()->set_episode_shots(shots); };
   type.describe = &Describe;
   type.results = &Results;

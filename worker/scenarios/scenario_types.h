@@ -58,6 +58,8 @@ struct ScenarioType {
   std::function<ScenarioSize(const pb::Scenario&)> size;
   // Sets the number of shots; null for a scenario without shots.
   std::function<void(pb::Scenario&, int shots)> set_shots;
+  // Its shot distribution, to change (calibrate's --shot); null for a scenario without shots.
+  std::function<pb::ShotDistribution*(pb::Scenario&)> mutable_shot;
   // Splits its shots into independent episodes of `shots` each, whatever the scenario set
   // (held-out evaluations judge every keeper in the same episodes, however it trained); null
   // for a scenario whose every shot or run starts afresh already.
