@@ -96,6 +96,7 @@ add_executable(cgnp_coordinator_tests
   coordinator/result_verifier_test.cc
   coordinator/worker_registry_test.cc
   coordinator/dispatch_schedule_test.cc
+  coordinator/worker_wait_test.cc
   coordinator/result_admission_test.cc
 )
 target_link_libraries(cgnp_coordinator_tests PRIVATE cgnp_training cgnp_test_support GTest::gtest_main)
