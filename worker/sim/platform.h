@@ -1,6 +1,8 @@
 #ifndef CGNP_WORKER_SIM_PLATFORM_H_
 #define CGNP_WORKER_SIM_PLATFORM_H_
 
+#include "sim/geometry.h"
+
 namespace cgnp::sim {
 
 // The physical settings of the simulated platform (common/proto/scenario.proto says what
@@ -33,9 +35,9 @@ struct PlatformSettings {
   enum class Interception { kBallLevel, kRobotPoint, kUndefined };
   Interception interception = Interception::kBallLevel;
   bool intercept_angle_unwrapped = false;
-  // The interception point is clamped to this distance from the centre line: the goal
-  // mouth's half width, the keeper line's own ends.
-  double interception_half_width_mm = 200;
+  // The interception point is clamped to this distance from the centre line: by default
+  // the keeper line's own ends (the goal mouth's half width).
+  double interception_half_width_mm = field::kKeeperLineHalfLength;
 
   bool operator==(const PlatformSettings&) const = default;
 };
