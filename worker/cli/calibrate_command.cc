@@ -13,8 +13,6 @@
 #include <string>
 #include <vector>
 
-#include <google/protobuf/descriptor.h>
-#include <google/protobuf/message.h>
 #include <nlohmann/json.hpp>
 
 #include "cgnp/network_io.h"
@@ -137,17 +135,6 @@ Message Override(const std::string& text, const std::string& flag) {
   return message;
 }
 
-// Merges `text` (a `Kind`, the flag's) into the scenario's kind message when that is a `Kind`
-// (the text is parsed only then).
-template <typename Kind>
-void MergeIntoKind(pb::Scenario& s, const std::string& text, const std::string& flag) {
-  const google::protobuf::Reflection* reflection = s.GetReflection();
-  const google::protobuf::FieldDescriptor* kind =
-      reflection->GetOneofFieldDescriptor(s, pb::Scenario::descriptor()->FindOneofByName("kind"));
-  if (kind == nullptr || kind->message_type() != Kind::descriptor()) return;
-  reflection->MutableMessage(&s, kind)->MergeFrom(Override<Kind>(text, flag));
-}
-
 // The case's scenario with the overrides merged in, resolved again so that a value out of
 // range is an input error naming the flag.
 pb::Scenario ScenarioFor(const Case& c, const CalibrateOptions& o, const std::string& dir) {
@@ -157,8 +144,9 @@ pb::Scenario ScenarioFor(const Case& c, const CalibrateOptions& o, const std::st
   const auto shot = Override<pb::ShotDistribution>(o.shot, "--shot");
   if (type->mutable_shot) type->mutable_shot(s)->MergeFrom(shot);
   if (type->set_shots && o.shots > 0) type->set_shots(s, o.shots);
-  MergeIntoKind<pb::TargetPursuit>(s, o.pursuit, "--pursuit");
-  MergeIntoKind<pb::TargetRotation>(s, o.rotation, "--rotation");
+  // --pursuit and --rotation belong to one kind each (their text is parsed only for it).
+  if (s.has_target_pursuit()) s.mutable_target_pursuit()->MergeFrom(Override<pb::TargetPursuit>(o.pursuit, "--pursuit"));
+  if (s.has_target_rotation()) s.mutable_target_rotation()->MergeFrom(Override<pb::TargetRotation>(o.rotation, "--rotation"));
   return ResolveScenario(s, "--platform/--shot/--pursuit/--rotation");
 }
 
