@@ -58,16 +58,34 @@ TEST(SensorsTest, TheInterceptionPointMayLieBeyondTheLinesEndsWhereThePlatformSa
   EXPECT_DOUBLE_EQ(Interception(ball, velocity, field::kKeeperLineX, 250).y, 250);
 
   // The robot's variables follow the setting: a keeper on the line's north end.
-  for (const double half_width : {200.0, 400.0}) {
+  for (const double half_length : {200.0, 400.0}) {
     PlatformSettings platform;
-    platform.interception_half_width_mm = half_width;
+    platform.keeper_line_half_length_mm = half_length;
     SoccerWorld world(platform);
     world.AddRobot(Pose{field::kKeeperLineX, 200, 90});
     world.AddBall(ball.x, ball.y, /*sensor=*/false, 0);   // a moving ball
     world.ball(0).SetLinearVelocity(ToUnits(velocity.x, velocity.y));
     const RobotEnvironment env(world, 0, 0);
-    EXPECT_NEAR(env.Read(var::kLeftGoalInterceptDistance, pb::TARGET_BALL), half_width == 200 ? 0 : 100, 1e-3)
-        << "half width " << half_width;
+    EXPECT_NEAR(env.Read(var::kLeftGoalInterceptDistance, pb::TARGET_BALL), half_length == 200 ? 0 : 100, 1e-3)
+        << "half length " << half_length;
+  }
+}
+
+TEST(SensorsTest, TheKeeperLineReachesAsFarAsThePlatformSays) {
+  EXPECT_DOUBLE_EQ(sensing::NearestKeeperLinePoint(Point{0, 350}).y, field::kKeeperLineHalfLength);
+  EXPECT_DOUBLE_EQ(sensing::NearestKeeperLinePoint(Point{0, 350}, field::kKeeperLineX, 400).y, 350);
+
+  // A keeper on the line 300 mm north of the centre: off the line's end at 200, on it at 400.
+  for (const double half_length : {200.0, 400.0}) {
+    PlatformSettings platform;
+    platform.keeper_line_half_length_mm = half_length;
+    SoccerWorld world(platform);
+    world.AddRobot(Pose{field::kKeeperLineX, 300, 90});
+    world.AddBall(0, 0, /*sensor=*/false, 0);
+    const RobotEnvironment env(world, 0, 0);
+    const double expected = half_length == 200 ? 100 : 0;
+    EXPECT_NEAR(env.Read(var::kRobotLeftGoalDistance, pb::TARGET_BALL), expected, 1e-3) << "half length " << half_length;
+    EXPECT_NEAR(env.Read(var::kTargetDistance, pb::TARGET_KEEPER_LINE), expected, 1e-3) << "half length " << half_length;
   }
 }
 

@@ -41,6 +41,16 @@ sim::Pose DisplacedPose(Random& random, double line_x) {
   }
 }
 
+// Back in goal: within `distance` of the keeper line across the goal mouth, heading within
+// `angle` of north. Against the mouth, not the keeper line the platform's sensors use
+// (keeper_line_half_length_mm may reach beyond the mouth), so that the objective stays the
+// same whatever the sensors see.
+bool BackInGoal(const sim::Pose& pose, double line_x, double distance, double angle) {
+  const sim::Point on_line = sim::sensing::NearestKeeperLinePoint(sim::Point{pose.x_mm, pose.y_mm}, line_x);
+  return std::hypot(pose.x_mm - on_line.x, pose.y_mm - on_line.y) <= distance &&
+         std::fabs(sim::sensing::NormalizeDegrees(90.0 - pose.heading_deg)) <= angle;
+}
+
 }  // namespace
 
 sim::Pose KeeperStart(std::uint64_t seed) {
@@ -77,8 +87,8 @@ Evaluation RunGoalKeeper(const Network* network, const pb::Scenario& scenario, s
   ShotPlayer player(world, &keeper, g.shot(), g.recovery_distance_mm(), totals, recorder);
   const long grace = std::lround(g.displacement_grace_s() / sim::kStepSeconds);
   int displacements = 0, recoveries = 0;
-  const std::vector<std::optional<sim::Pose>> displaced =
-      KeeperDisplacements(g, seed, sim::sensing::KeeperLineX(world.platform()));
+  const double line_x = sim::sensing::KeeperLineX(world.platform());
+  const std::vector<std::optional<sim::Pose>> displaced = KeeperDisplacements(g, seed, line_x);
   const std::vector<Shot> shots = DrawShots(g.shot(), g.shots(), Random::Derive(seed, kShotStream));
   const size_t episode_shots = static_cast<size_t>(g.episode_shots());
   for (size_t k = 0; k < shots.size(); ++k) {
@@ -92,9 +102,8 @@ Evaluation RunGoalKeeper(const Network* network, const pb::Scenario& scenario, s
       ++displacements;
       bool recovered = false;
       player.Hold(shot, grace, [&] {
-        recovered = recovered ||
-            (keeper.env().Read(var::kRobotLeftGoalDistance, pb::TARGET_BALL) <= g.recovery_distance_mm() &&
-             keeper.env().Read(var::kAbsRobotNorthAngle, pb::TARGET_BALL) <= g.recovery_angle_deg());
+        recovered = recovered || BackInGoal(sim::PoseOf(world.robot(0)), line_x, g.recovery_distance_mm(),
+                                            g.recovery_angle_deg());
       });
       recoveries += recovered;
     }

@@ -23,8 +23,8 @@ void ResolvePlatform(pb::Platform& p, const Resolver& r) {
   r.Resolve(p, &P::has_angular_damping, &P::angular_damping, &P::set_angular_damping, "platform.angular_damping", d.angular_damping, 0.0, 1.0);
   r.Resolve(p, &P::control_period_steps, &P::set_control_period_steps, "platform.control_period_steps", d.control_period_steps, 1, 600);
   r.Resolve(p, &P::keeper_line_mm, &P::set_keeper_line_mm, "platform.keeper_line_mm", d.keeper_line_mm, 37.5, 350.0);
-  r.Resolve(p, &P::interception_half_width_mm, &P::set_interception_half_width_mm, "platform.interception_half_width_mm",
-            d.interception_half_width_mm, 50.0, 900.0);
+  r.Resolve(p, &P::keeper_line_half_length_mm, &P::set_keeper_line_half_length_mm, "platform.keeper_line_half_length_mm",
+            d.keeper_line_half_length_mm, 50.0, 900.0);
 }
 
 // Each scenario type resolves its own message (ScenarioType's `resolve`).
@@ -68,7 +68,7 @@ sim::PlatformSettings PlatformOf(const pb::Scenario& resolved) {
   s.keeper_line_mm = p.keeper_line_mm();
   s.interception = static_cast<sim::PlatformSettings::Interception>(p.interception());
   s.intercept_angle_unwrapped = p.intercept_angle_unwrapped();
-  s.interception_half_width_mm = p.interception_half_width_mm();
+  s.keeper_line_half_length_mm = p.keeper_line_half_length_mm();
   return s;
 }
 

@@ -35,9 +35,12 @@ struct PlatformSettings {
   enum class Interception { kBallLevel, kRobotPoint, kUndefined };
   Interception interception = Interception::kBallLevel;
   bool intercept_angle_unwrapped = false;
-  // The interception point is clamped to this distance from the centre line: by default
-  // the keeper line's own ends (the goal mouth's half width).
-  double interception_half_width_mm = field::kKeeperLineHalfLength;
+  // How far the keeper line reaches either side of the field's centre line: by default the
+  // goal mouth's half width. The interception point is clamped to the line's ends, and
+  // RobotLeftGoalDistance and TARGET_KEEPER_LINE measure to the line, so that a keeper sent
+  // to the interception point is on the line when it gets there. (Whether a displaced keeper
+  // is back in goal is the scenario's own test, against the goal mouth.)
+  double keeper_line_half_length_mm = field::kKeeperLineHalfLength;
 
   bool operator==(const PlatformSettings&) const = default;
 };

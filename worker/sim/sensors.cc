@@ -25,9 +25,8 @@ double AngleTo(const Pose& robot, const Point& to) {
 
 double KeeperLineX(const PlatformSettings& platform) { return -field::kHalfLength + platform.keeper_line_mm; }
 
-Point NearestKeeperLinePoint(const Point& p, double line_x) {
-  return Point{line_x,
-               std::clamp(p.y, -field::kKeeperLineHalfLength, field::kKeeperLineHalfLength)};
+Point NearestKeeperLinePoint(const Point& p, double line_x, double half_length) {
+  return Point{line_x, std::clamp(p.y, -half_length, half_length)};
 }
 
 // At least 1 mm/s towards the line and not yet past it.
@@ -35,10 +34,10 @@ bool HeadsForLine(const Point& ball, const Point& velocity, double line_x) {
   return velocity.x < -1.0 && ball.x > line_x;
 }
 
-Point Interception(const Point& ball, const Point& velocity, double line_x, double half_width) {
+Point Interception(const Point& ball, const Point& velocity, double line_x, double half_length) {
   double y = ball.y;
   if (HeadsForLine(ball, velocity, line_x)) y = ball.y + velocity.y * (line_x - ball.x) / velocity.x;
-  return Point{line_x, std::clamp(y, -half_width, half_width)};
+  return Point{line_x, std::clamp(y, -half_length, half_length)};
 }
 
 }  // namespace sensing
@@ -52,7 +51,11 @@ double Distance(const Pose& pose, const Point& p) {
 }  // namespace
 
 RobotEnvironment::RobotEnvironment(SoccerWorld& world, int robot, int ball)
-    : world_(world), robot_(robot), ball_(ball), line_x_(sensing::KeeperLineX(world.platform())) {}
+    : world_(world),
+      robot_(robot),
+      ball_(ball),
+      line_x_(sensing::KeeperLineX(world.platform())),
+      line_half_length_(world.platform().keeper_line_half_length_mm) {}
 
 Point RobotEnvironment::BallPosition() const {
   const b2Vec2 p = world_.ball(ball_).GetPosition();
@@ -68,18 +71,17 @@ Point RobotEnvironment::BallVelocity() const {
 // the ball does not head for the line.
 std::optional<Point> RobotEnvironment::InterceptionPoint(const Point& robot) const {
   const Point ball = BallPosition(), velocity = BallVelocity();
-  const double half_width = world_.platform().interception_half_width_mm;
-  if (sensing::HeadsForLine(ball, velocity, line_x_)) return sensing::Interception(ball, velocity, line_x_, half_width);
+  if (sensing::HeadsForLine(ball, velocity, line_x_)) return sensing::Interception(ball, velocity, line_x_, line_half_length_);
   switch (world_.platform().interception) {
-    case PlatformSettings::Interception::kRobotPoint: return sensing::NearestKeeperLinePoint(robot, line_x_);
+    case PlatformSettings::Interception::kRobotPoint: return sensing::NearestKeeperLinePoint(robot, line_x_, line_half_length_);
     case PlatformSettings::Interception::kUndefined: return std::nullopt;
-    default: return sensing::Interception(ball, velocity, line_x_, half_width);
+    default: return sensing::Interception(ball, velocity, line_x_, line_half_length_);
   }
 }
 
 Point RobotEnvironment::TargetPoint(pb::Target target, const Pose& pose) const {
   switch (target) {
-    case pb::TARGET_KEEPER_LINE: return sensing::NearestKeeperLinePoint(Point{pose.x_mm, pose.y_mm}, line_x_);
+    case pb::TARGET_KEEPER_LINE: return sensing::NearestKeeperLinePoint(Point{pose.x_mm, pose.y_mm}, line_x_, line_half_length_);
     case pb::TARGET_NORTH: return Point{pose.x_mm, field::kHalfWidth};
     default: return BallPosition();
   }
@@ -93,7 +95,7 @@ double RobotEnvironment::Read(VariableId id, pb::Target target) const {
     case var::kAbsTargetAngle: return std::fabs(sensing::AngleTo(pose, TargetPoint(target, pose)));
     case var::kTargetDistance: return Distance(pose, TargetPoint(target, pose));
     case var::kAbsRobotNorthAngle: return std::fabs(sensing::NormalizeDegrees(90.0 - pose.heading_deg));
-    case var::kRobotLeftGoalDistance: return Distance(pose, sensing::NearestKeeperLinePoint(position, line_x_));
+    case var::kRobotLeftGoalDistance: return Distance(pose, sensing::NearestKeeperLinePoint(position, line_x_, line_half_length_));
     case var::kLeftGoalInterceptDistance: {
       const auto point = InterceptionPoint(position);
       return point ? Distance(pose, *point) : std::nan("");

@@ -23,15 +23,17 @@ double NormalizeDegrees(double degrees);
 double AngleTo(const Pose& robot, const Point& to);
 // The keeper line's x: `keeper_line_mm` in front of the left goal line.
 double KeeperLineX(const PlatformSettings& platform);
-// The nearest point of the keeper line at `line_x` to `p`.
-Point NearestKeeperLinePoint(const Point& p, double line_x = field::kKeeperLineX);
+// The nearest point to `p` of the keeper line at `line_x`, `half_length` either side of the
+// centre line.
+Point NearestKeeperLinePoint(const Point& p, double line_x = field::kKeeperLineX,
+                             double half_length = field::kKeeperLineHalfLength);
 // Whether the ball moves towards the keeper line at `line_x` and has not yet passed it.
 bool HeadsForLine(const Point& ball, const Point& ball_velocity, double line_x = field::kKeeperLineX);
 // Where the ball's path crosses the keeper line: the crossing while the ball heads for it,
-// otherwise the line's point level with the ball; either clamped to `half_width` from the
-// centre line (by default the line's own ends).
+// otherwise the line's point level with the ball; either clamped to the line's ends,
+// `half_length` either side of the centre line.
 Point Interception(const Point& ball, const Point& ball_velocity, double line_x = field::kKeeperLineX,
-                   double half_width = field::kKeeperLineHalfLength);
+                   double half_length = field::kKeeperLineHalfLength);
 }  // namespace sensing
 
 // The environment of one robot in a SoccerWorld: fills the registry's variables from the
@@ -54,7 +56,8 @@ class RobotEnvironment : public Environment {
   SoccerWorld& world_;
   int robot_;
   int ball_;
-  double line_x_;   // the keeper line
+  double line_x_;             // the keeper line
+  double line_half_length_;
 };
 
 }  // namespace cgnp::sim
