@@ -147,6 +147,16 @@ TEST(ScenariosTest, KeeperScenarioDisplacesAndCountsRecoveries) {
   EXPECT_GT(e.metrics.at("time_in_front_s"), 0);
 }
 
+TEST(ScenariosTest, ADisplacedKeeperIsBackInGoalOnlyAcrossTheGoalMouth) {
+  const double line_x = sim::field::kKeeperLineX;
+  EXPECT_TRUE(KeeperBackInGoal(sim::Pose{line_x + 30, 150, 100}, line_x, 40, 15));
+  EXPECT_FALSE(KeeperBackInGoal(sim::Pose{line_x + 50, 150, 90}, line_x, 40, 15));   // too far out
+  EXPECT_FALSE(KeeperBackInGoal(sim::Pose{line_x, 150, 110}, line_x, 40, 15));       // turned
+  // On the line's extension beyond the mouth: not in goal, however far the platform's
+  // keeper line reaches.
+  EXPECT_FALSE(KeeperBackInGoal(sim::Pose{line_x, sim::field::kGoalHalfMouth + 60, 90}, line_x, 40, 15));
+}
+
 TEST(ScenariosTest, EvaluationIsAPureFunction) {
   const pb::Scenario scenario = Scenario("goal_defending", 100);
   auto network = LoadNetwork(SourcePath("configs/thesis/appendix_c_goal_defending.xml"));

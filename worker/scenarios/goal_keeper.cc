@@ -41,17 +41,13 @@ sim::Pose DisplacedPose(Random& random, double line_x) {
   }
 }
 
-// Back in goal: within `distance` of the keeper line across the goal mouth, heading within
-// `angle` of north. Against the mouth, not the keeper line the platform's sensors use
-// (keeper_line_half_length_mm may reach beyond the mouth), so that the objective stays the
-// same whatever the sensors see.
-bool BackInGoal(const sim::Pose& pose, double line_x, double distance, double angle) {
+}  // namespace
+
+bool KeeperBackInGoal(const sim::Pose& pose, double line_x, double distance, double angle) {
   const sim::Point on_line = sim::sensing::NearestKeeperLinePoint(sim::Point{pose.x_mm, pose.y_mm}, line_x);
   return std::hypot(pose.x_mm - on_line.x, pose.y_mm - on_line.y) <= distance &&
          std::fabs(sim::sensing::NormalizeDegrees(90.0 - pose.heading_deg)) <= angle;
 }
-
-}  // namespace
 
 sim::Pose KeeperStart(std::uint64_t seed) {
   Random start_random(Random::Derive(seed, kStartStream));
@@ -102,7 +98,7 @@ Evaluation RunGoalKeeper(const Network* network, const pb::Scenario& scenario, s
       ++displacements;
       bool recovered = false;
       player.Hold(shot, grace, [&] {
-        recovered = recovered || BackInGoal(sim::PoseOf(world.robot(0)), line_x, g.recovery_distance_mm(),
+        recovered = recovered || KeeperBackInGoal(sim::PoseOf(world.robot(0)), line_x, g.recovery_distance_mm(),
                                             g.recovery_angle_deg());
       });
       recoveries += recovered;

@@ -34,6 +34,12 @@ sim::Pose KeeperEpisodeStart(std::uint64_t seed, int episode);
 std::vector<std::optional<sim::Pose>> KeeperDisplacements(const pb::GoalKeeper& keeper, std::uint64_t seed,
                                                           double line_x);
 
+// Whether a displaced keeper at `pose` is back in goal: within `distance` of the keeper line
+// at x = `line_x` across the goal mouth, heading within `angle` of north. Against the mouth,
+// not the reach of the line the platform's sensors use (keeper_line_half_length_mm may go
+// beyond it), so that the objective stays the same whatever the sensors see.
+bool KeeperBackInGoal(const sim::Pose& pose, double line_x, double distance, double angle);
+
 const ScenarioType& GoalKeeperType();
 
 }  // namespace cgnp
