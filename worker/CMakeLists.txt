@@ -33,6 +33,7 @@ add_library(cgnp_render STATIC
   render/episode_recorder.cc
   render/field_picture.cc
   render/episode_picture.cc
+  render/picture_style.cc
 )
 target_include_directories(cgnp_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cgnp_render PUBLIC cgnp_eval PkgConfig::CAIRO)

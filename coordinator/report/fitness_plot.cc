@@ -10,6 +10,7 @@
 #include <cairo.h>
 
 #include "render/cairo_canvas.h"
+#include "render/picture_style.h"
 #include "util/input_error.h"
 #include "util/text_file.h"
 
@@ -18,8 +19,6 @@ namespace {
 
 // --- Drawing ----------------------------------------------------------------------------
 
-constexpr Rgb kPaper{1, 1, 1};
-constexpr Rgb kInk{0.1, 0.1, 0.1};
 constexpr Rgb kAxis{0.35, 0.35, 0.35};
 constexpr Rgb kGrid{0.88, 0.88, 0.88};
 constexpr Rgb kHillClimbingShade{0.96, 0.94, 0.86};
@@ -55,12 +54,12 @@ class CairoPainter : public Painter {
   explicit CairoPainter(cairo_t* cr) : cr_(cr) {}
 
   void Rect(double x, double y, double w, double h, const Rgb& fill) override {
-    Set(fill);
+    SetColor(cr_, fill);
     cairo_rectangle(cr_, x, y, w, h);
     cairo_fill(cr_);
   }
   void Line(Point a, Point b, const Rgb& color, double width, bool dashed) override {
-    Set(color);
+    SetColor(cr_, color);
     cairo_set_line_width(cr_, width);
     if (dashed) {
       const double dash[] = {6, 4};
@@ -73,7 +72,7 @@ class CairoPainter : public Painter {
   }
   void Polyline(const std::vector<Point>& points, const Rgb& color, double width, const std::string&) override {
     if (points.empty()) return;
-    Set(color);
+    SetColor(cr_, color);
     cairo_set_line_width(cr_, width);
     cairo_set_line_join(cr_, CAIRO_LINE_JOIN_ROUND);
     cairo_set_line_cap(cr_, CAIRO_LINE_CAP_ROUND);
@@ -82,7 +81,7 @@ class CairoPainter : public Painter {
     cairo_stroke(cr_);
   }
   void Dots(const std::vector<Point>& points, const Rgb& color, double radius, const std::string&) override {
-    Set(color);
+    SetColor(cr_, color);
     for (const Point& p : points) {
       cairo_new_sub_path(cr_);
       cairo_arc(cr_, p.x, p.y, radius, 0, 2 * M_PI);
@@ -91,9 +90,7 @@ class CairoPainter : public Painter {
   }
   void Text(double x, double y, const std::string& text, double size, Anchor anchor, bool bold, const Rgb& color,
             double rotate_deg) override {
-    cairo_select_font_face(cr_, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL,
-                           bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
-    cairo_set_font_size(cr_, size);
+    SetFont(cr_, size, bold);
     cairo_text_extents_t extents;
     cairo_text_extents(cr_, text.c_str(), &extents);
     const double shift = anchor == Anchor::kStart ? 0 : anchor == Anchor::kMiddle ? extents.x_advance / 2
@@ -101,22 +98,20 @@ class CairoPainter : public Painter {
     cairo_save(cr_);
     cairo_translate(cr_, x, y);
     cairo_rotate(cr_, rotate_deg * M_PI / 180);
-    Set(color);
+    SetColor(cr_, color);
     cairo_move_to(cr_, -shift, 0);
     cairo_show_text(cr_, text.c_str());
     cairo_restore(cr_);
   }
 
   double TextWidth(const std::string& text, double size) override {
-    cairo_select_font_face(cr_, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-    cairo_set_font_size(cr_, size);
+    SetFont(cr_, size);
     cairo_text_extents_t extents;
     cairo_text_extents(cr_, text.c_str(), &extents);
     return extents.x_advance;
   }
 
  private:
-  void Set(const Rgb& c) { cairo_set_source_rgb(cr_, c.r, c.g, c.b); }
   cairo_t* cr_;
 };
 
@@ -168,7 +163,7 @@ class SvgPainter : public Painter {
             ">" + XmlEscaped(text) + "</text>\n";
   }
 
-  // DejaVu Sans averages about 0.6 em per character.
+  // The typeface (DejaVu Sans) averages about 0.6 em per character.
   double TextWidth(const std::string& text, double size) override { return 0.6 * size * text.size(); }
 
  private:
@@ -334,7 +329,7 @@ std::string DrawFitnessSvg(const std::vector<GenerationRow>& rows, const Fitness
   const std::string w = std::to_string(kFitnessPlotWidth), h = std::to_string(kFitnessPlotHeight);
   std::string svg = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" +
                     w + "\" height=\"" + h + "\" viewBox=\"0 0 " + w + " " + h +
-                    "\" font-family=\"DejaVu Sans, Verdana, sans-serif\">\n<title>" + XmlEscaped(plot.title) +
+                    "\" font-family=\"" + kTypeface + ", Verdana, sans-serif\">\n<title>" + XmlEscaped(plot.title) +
                     "</title>\n";
   SvgPainter painter(svg);
   DrawPlot(painter, rows, plot);

@@ -1,19 +1,16 @@
 #ifndef CGNP_RENDER_CAIRO_CANVAS_H_
 #define CGNP_RENDER_CAIRO_CANVAS_H_
 
-// What every picture of the project shares (field and episode pictures here, the fitness
-// plots of coordinator/report): colours, cairo's objects owned, its errors as exceptions,
-// and drawing into PNG or SVG bytes in memory (files are written apart, atomically).
+// How every picture of the project is made (field and episode pictures here, the fitness
+// plots of coordinator/report): cairo's objects owned, its errors as exceptions, and
+// drawing into PNG or SVG bytes in memory (files are written apart, atomically). Their
+// look is in picture_style.h.
 #include <functional>
 #include <string>
 
 #include <cairo.h>
 
 namespace cgnp {
-
-struct Rgb {
-  double r, g, b;
-};
 
 // Throws std::runtime_error "cairo: WHAT: reason" unless `status` is success.
 void CheckCairo(cairo_status_t status, const char* what);

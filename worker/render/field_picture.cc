@@ -13,6 +13,7 @@
 #include <cairo.h>
 
 #include "render/cairo_canvas.h"
+#include "render/picture_style.h"
 #include "sim/field.h"
 #include "sim/geometry.h"
 #include "sim/robot.h"
@@ -23,8 +24,6 @@ namespace cgnp {
 namespace {
 
 // The colours (the tests look for the trail colours in the SVG).
-constexpr Rgb kPaper{1, 1, 1};
-constexpr Rgb kInk{0.1, 0.1, 0.1};
 constexpr Rgb kGrass{0.25, 0.6, 0.3};
 constexpr Rgb kGoalFloor{0.35, 0.7, 0.4};
 constexpr Rgb kWall{0.3, 0.3, 0.3};
@@ -47,8 +46,6 @@ static_assert(2 * kOuterHalfWidth * kScale + 2 * kMargin <= kPictureHeight - kBa
 
 // Points closer than this to the last one drawn are left out of a trail.
 constexpr double kMinSegmentMm = 1.0;
-
-void SetColor(cairo_t* cr, const Rgb& c, double alpha = 1) { cairo_set_source_rgba(cr, c.r, c.g, c.b, alpha); }
 
 // Line widths are given in pixels; the field is drawn in millimetres.
 void SetLineWidthPx(cairo_t* cr, double px) { cairo_set_line_width(cr, px / kScale); }
@@ -236,13 +233,11 @@ double LegendEntry(cairo_t* cr, double right, double y, const Rgb& color, bool d
 }
 
 void DrawCaption(cairo_t* cr, const PictureCaption& caption) {
-  cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
-  cairo_set_font_size(cr, 17);
+  SetFont(cr, 17, /*bold=*/true);
   SetColor(cr, kInk);
   cairo_move_to(cr, kMargin, 24);
   cairo_show_text(cr, caption.title.c_str());
-  cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_font_size(cr, 13);
+  SetFont(cr, 13);
   double y = 44;
   for (const std::string& line : caption.lines) {
     cairo_move_to(cr, kMargin, y);
