@@ -154,7 +154,7 @@ gtest_discover_tests(cgnp_malformed_input_tests DISCOVERY_TIMEOUT 60 PROPERTIES 
 # A run across hosts made as network namespaces (scripts/hosts.sh), inside namespaces of
 # the test's own; skipped, and shown as skipped, where namespaces cannot be made.
 add_executable(cgnp_hosts_tests integration/harness.cc integration/hosts_test.cc)
-target_link_libraries(cgnp_hosts_tests PRIVATE cgnp_test_support cgnp_proto GTest::gtest nlohmann_json::nlohmann_json)
+target_link_libraries(cgnp_hosts_tests PRIVATE cgnp_test_support cgnp_dds cgnp_proto GTest::gtest nlohmann_json::nlohmann_json)
 target_compile_definitions(cgnp_hosts_tests PRIVATE
   CGNP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CGNP_WORKER_BIN="$<TARGET_FILE:cgnp-worker>"

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "dds/topics.h"
 #include "normalised_outputs.h"
 #include "proto/training.pb.h"
 
@@ -133,6 +134,19 @@ int GenerationsDone(const std::string& out) {
 }
 
 nlohmann::json Summary(const std::string& out) { return nlohmann::json::parse(ReadText(out + "/summary.json")); }
+
+dds::RunDefinitionMsg PublishedRun(int domain, std::chrono::seconds timeout) {
+  dds::Entity participant = dds::CreateParticipant(domain);
+  dds::Entity topic = dds::CreateTopic(participant.get(), dds::TopicKind::kRunDefinition);
+  dds::Entity reader = dds::CreateReader(participant.get(), topic.get(), dds::TopicKind::kRunDefinition);
+  dds::RunDefinitionMsg run;
+  WaitFor([&] {
+    for (dds::RunDefinitionMsg& r : dds::TakeRunDefinitions(reader.get()))
+      if (r.alive && !r.definition.empty()) run = std::move(r);
+    return !run.run_id.empty();
+  }, timeout);
+  return run;
+}
 
 void ExpectSameOutputs(const RunOutputs& a, const RunOutputs& b) {
   EXPECT_FALSE(a.best.empty());

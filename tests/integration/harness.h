@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command_runner.h"
+#include "dds/messages.h"
 #include "util/child_process.h"
 
 namespace cgnp::testing {
@@ -81,6 +82,12 @@ int GenerationsDone(const std::string& out);
 
 // OUT/summary.json, parsed.
 nlohmann::json Summary(const std::string& out);
+
+// The run definition a coordinator publishes on `domain` (a durable topic, so it may have
+// been published before), read by a participant of this process with the DDS config in
+// effect (CYCLONEDDS_URI), which is gone on return. Waits up to `timeout`; the run id is
+// empty if none came.
+dds::RunDefinitionMsg PublishedRun(int domain, std::chrono::seconds timeout);
 
 // A DDS domain of the running test's own: 100 + the test's index among every test of this
 // binary, so that tests running at once (ctest -j) never share one.

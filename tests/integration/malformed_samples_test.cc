@@ -27,8 +27,6 @@ TEST(MalformedSamplesTest, AreRejectedAndCountedWhileTheRunFinishesCorrectly) {
   dds::SelectDdsConfig(LoopbackConfig());
   dds::Entity participant = dds::CreateParticipant(domain);
   using dds::TopicKind;
-  dds::Entity run_topic = dds::CreateTopic(participant.get(), TopicKind::kRunDefinition);
-  dds::Entity run_reader = dds::CreateReader(participant.get(), run_topic.get(), TopicKind::kRunDefinition);
   dds::Entity result_topic = dds::CreateTopic(participant.get(), TopicKind::kResults);
   dds::Entity result_writer = dds::CreateWriter(participant.get(), result_topic.get(), TopicKind::kResults);
   dds::Entity task_topic = dds::CreateTopic(participant.get(), TopicKind::kTasks);
@@ -38,12 +36,8 @@ TEST(MalformedSamplesTest, AreRejectedAndCountedWhileTheRunFinishesCorrectly) {
 
   Process worker(WorkerCommand(domain, {"--worker-id", "honest"}), dir / "worker.log");
   Process coordinator(TrainCommand(config, dir / "out", domain), dir / "coordinator.log");
-  dds::RunDefinitionMsg run;
-  ASSERT_TRUE(WaitFor([&] {
-    for (auto& r : dds::TakeRunDefinitions(run_reader.get()))
-      if (r.alive && !r.definition.empty()) run = r;
-    return !run.run_id.empty();
-  }, seconds(60)));
+  const dds::RunDefinitionMsg run = PublishedRun(domain, seconds(60));
+  ASSERT_FALSE(run.run_id.empty()) << ReadText(dir / "coordinator.log");
   // Wait until the run is under way before interfering.
   ASSERT_TRUE(WaitFor([&] { return GenerationsDone(dir / "out") >= 1; }, seconds(60)));
 

@@ -20,15 +20,6 @@ std::string SecuredUri(const std::string& security, const std::string& name) {
   return "file://" + LoopbackConfig() + ",file://" + security + "/" + name + ".xml";
 }
 
-// The run id in the coordinator's log line "run <id> published (...)"; "" before it.
-std::string PublishedRunId(const std::string& log) {
-  for (size_t at = log.find("run "); at != std::string::npos; at = log.find("run ", at + 1)) {
-    const size_t id = at + 4, end = log.find_first_of(" \t\n", id);
-    if (end != std::string::npos && end > id && log.compare(end, 10, " published") == 0) return log.substr(id, end - id);
-  }
-  return "";
-}
-
 class SecurityTest : public ::testing::Test {
  protected:
   void SetUp() override { MakeIdentities(security_, {"coordinator", "worker1", "worker2", "monitor", "guest"}); }
@@ -76,8 +67,12 @@ TEST_F(SecurityTest, AnIdentityOfAnotherCaGetsNoTaskAndNoResultIn) {
   Process honest = Worker(security_, "worker1");
   const std::string log = dir_ / "coordinator.log";
   Process coordinator = Coordinator(config, dir_ / "out");
-  ASSERT_TRUE(WaitFor([&] { return FileContains(log, " published ("); }, seconds(60))) << ReadText(log);
-  const std::string run_id = PublishedRunId(ReadText(log));
+  // The run's id from its definition, read as the monitor, which may read that topic. The
+  // participant is gone on return, and with it the domain it made with this identity, so
+  // the one made below has the rogue's (were it the monitor's, making the result writer
+  // would fail: the monitor may not publish).
+  ::setenv("CYCLONEDDS_URI", SecuredUri(security_, "monitor").c_str(), 1);
+  const std::string run_id = PublishedRun(TestDomain(), seconds(60)).run_id;
   ASSERT_FALSE(run_id.empty()) << ReadText(log);
 
   // From this process, as the rogue identity: results for the run's first 500 tasks, every
