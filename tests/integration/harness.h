@@ -89,6 +89,12 @@ nlohmann::json Summary(const std::string& out);
 // empty if none came.
 dds::RunDefinitionMsg PublishedRun(int domain, std::chrono::seconds timeout);
 
+// The progress record of a run (its fields as `monitor --json` names them) that the
+// following `cgnp-coordinator monitor --json` writing into `monitor_log` printed last: it
+// prints every run it sees as a JSON list each time one changes. An empty object before
+// its first list; with several runs, the first.
+nlohmann::json LatestProgress(const std::string& monitor_log);
+
 // A DDS domain of the running test's own: 100 + the test's index among every test of this
 // binary, so that tests running at once (ctest -j) never share one.
 int TestDomain();

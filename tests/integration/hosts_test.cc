@@ -68,36 +68,43 @@ class HostsTest : public ::testing::Test {
   TempDir dir_;
 };
 
+// The run is watched on the progress topic, whose workers_alive are the workers the
+// coordinator uses. This process cannot read it: its network namespace has no link to the
+// hosts. So `monitor` reads it on host 0, and this process reads what it prints.
 TEST_F(HostsTest, ACutOffHostsTasksMoveAndTheHostIsUsedAgainWhenItIsBack) {
   const std::string config = WriteConfig(dir_, "hosts", 1, "reassign_bound_s: 5 no_worker_timeout_s: 60", 120);
-  const std::string log = dir_ / "coordinator.log", out = dir_ / "out";
+  const std::string log = dir_ / "coordinator.log", out = dir_ / "out", progress = dir_ / "monitor.out";
   Process first = Worker(1, "host1"), second = Worker(2, "host2");
   Process coordinator = OnHost(0, {CoordinatorBinary(), "train", "--config", config, "--out", out, "--domain", "7"}, log);
-  ASSERT_TRUE(WaitFor([&] { return FileContains(log, "worker host2 joined") && GenerationsDone(out) >= 2; },
-                      seconds(60)))
-      << ReadText(log);
+  Process monitor = OnHost(0, {CoordinatorBinary(), "monitor", "--json", "--domain", "7"}, progress);
+  auto workers_alive = [&] { return LatestProgress(progress).value("workers_alive", -1); };
+  ASSERT_TRUE(WaitFor([&] { return workers_alive() == 2 && GenerationsDone(out) >= 2; }, seconds(60)))
+      << ReadText(log) << ReadText(progress);
 
-  // Cut host 2 off: within the reassignment bound (5 s) the coordinator gives up on it and
-  // its tasks go to host 1.
+  // Cut host 2 off: within the reassignment bound (5 s) the coordinator gives up on it, its
+  // tasks go to host 1 and a generation ends without it (progress is published once a
+  // generation ends, and one cannot end while host 2 holds some of its tasks).
   ASSERT_EQ(Hosts({"cut", "2"}, dir_), 0);
   const auto cut = std::chrono::steady_clock::now();
-  ASSERT_TRUE(WaitFor([&] { return FileContains(log, "worker host2 is gone") || FileContains(log, "held by host2"); },
-                      seconds(30)));
+  ASSERT_TRUE(WaitFor([&] { return workers_alive() == 1; }, seconds(30))) << ReadText(progress);
   const double moved_after = std::chrono::duration<double>(std::chrono::steady_clock::now() - cut).count();
-  std::printf("host 2 given up %.2f s after the cut\n", moved_after);
+  std::printf("host 2 given up and a generation done without it %.2f s after the cut\n", moved_after);
   EXPECT_LE(moved_after, 5.5) << "host 2's tasks moved " << moved_after << " s after the cut";
   ASSERT_TRUE(coordinator.running()) << "the run ended before host 2 came back: make it longer";
 
-  // Mend the link: host 2 is seen again, and once host 1 leaves, host 2 alone finishes.
+  // Mend the link: host 2 is used again, and once host 1 leaves, host 2 alone finishes.
   ASSERT_EQ(Hosts({"mend", "2"}, dir_), 0);
   const auto mended = std::chrono::steady_clock::now();
-  ASSERT_TRUE(WaitFor([&] { return CountInFile(log, "worker host2 joined") == 2; }, seconds(30))) << ReadText(log);
+  ASSERT_TRUE(WaitFor([&] { return workers_alive() == 2; }, seconds(30))) << ReadText(log) << ReadText(progress);
   std::printf("host 2 back %.2f s after the link came up\n",
               std::chrono::duration<double>(std::chrono::steady_clock::now() - mended).count());
   ASSERT_TRUE(coordinator.running()) << "the run ended before host 2 was used again: make it longer";
   first.Signal(SIGTERM);
+  EXPECT_EQ(first.Wait(seconds(10)), 0) << ReadText(dir_ / "host1.log");
   ASSERT_EQ(coordinator.Wait(seconds(180)), 0) << ReadText(log);
-  EXPECT_TRUE(FileContains(log, "worker host1 is gone"));
+  ASSERT_TRUE(WaitFor([&] { return LatestProgress(progress).value("phase", "") == "done"; }, seconds(10)))
+      << ReadText(progress);
+  EXPECT_EQ(workers_alive(), 1) << ReadText(progress);
   ExpectSameOutputs(ReadOutputs(out), InProcess(config, dir_, "hosts"));
   EXPECT_EQ(Summary(out)["workers_seen"], 2);
 }
