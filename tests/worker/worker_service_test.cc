@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <bit>
 #include <cerrno>
 #include <chrono>
@@ -338,14 +339,24 @@ TEST_F(WorkerServiceTest, EvaluatesTasksLikeInProcessAndStopsOnSigterm) {
   peer.Send(wrong_hash);
   peer.Send(batch);
 
-  const std::set<std::uint64_t> expected{1, 2, 3, 4, 5, 6, 10, 11};
-  ASSERT_TRUE(peer.WaitUntil([&] {
-    std::set<std::uint64_t> got;
-    for (const Received& r : peer.results()) got.insert(r.result.task_id);
-    return got == expected || got.size() > expected.size();
-  })) << peer.results().size() << " results";
-  // Let any duplicate or stray result arrive before counting.
-  peer.WaitUntil([] { return false; }, 200ms);
+  const std::set<std::uint64_t> answered{1, 2, 3, 4, 5, 6, 10, 11};
+  auto all_in = [&](const std::set<std::uint64_t>& wanted) {
+    return peer.WaitUntil([&] {
+      std::set<std::uint64_t> got;
+      for (const Received& r : peer.results()) got.insert(r.result.task_id);
+      return std::includes(got.begin(), got.end(), wanted.begin(), wanted.end());
+    });
+  };
+  ASSERT_TRUE(all_in(answered)) << peer.results().size() << " results";
+  // One task more, sent once every answer is in: the worker writes every result through one
+  // writer, whose samples arrive in order, so a duplicate or stray result written before the
+  // last task's answer has arrived by the time that answer has.
+  constexpr std::uint64_t kLast = 12;
+  peer.Send(dds::TaskBatchMsg{status.worker_id, run.msg.run_id, run.msg.content_hash,
+                              {dds::TaskMsg{kLast, OtherGenome(*run.network, 3, 2)}}});
+  std::set<std::uint64_t> expected = answered;
+  expected.insert(kLast);
+  ASSERT_TRUE(all_in(expected)) << "no answer to the last task";
   const auto by_task = ByTask(peer.results());
   for (const auto& [id, results] : by_task) {
     EXPECT_TRUE(expected.count(id)) << "a result for task " << id;
@@ -414,7 +425,9 @@ TEST_F(WorkerServiceTest, CrashAfterDiesOnTheFirstTask) {
                               {dds::TaskMsg{1, own}, dds::TaskMsg{2, own}}});
   const std::optional<int> exit = worker_->WaitExit(10s);
   ASSERT_EQ(exit, 128 + SIGKILL) << DescribeExit(exit);
-  peer.WaitUntil([] { return false; }, 100ms);
+  // Once its status is no longer alive (its lease ran out), nothing it sent is still on the
+  // way: a result written before it died would have come first.
+  ASSERT_TRUE(peer.WaitUntil([&] { return peer.NotAlive(status.worker_id); }, 10s)) << "still alive";
   EXPECT_TRUE(peer.results().empty()) << "it evaluated before dying";
 }
 
