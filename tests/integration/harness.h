@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command_runner.h"
+#include "dds/messages.h"
 #include "util/child_process.h"
 
 namespace cgnp::testing {
@@ -81,6 +82,18 @@ int GenerationsDone(const std::string& out);
 
 // OUT/summary.json, parsed.
 nlohmann::json Summary(const std::string& out);
+
+// The run definition a coordinator publishes on `domain` (a durable topic, so it may have
+// been published before), read by a participant of this process with the DDS config in
+// effect (CYCLONEDDS_URI), which is gone on return. Waits up to `timeout`; the run id is
+// empty if none came.
+dds::RunDefinitionMsg PublishedRun(int domain, std::chrono::seconds timeout);
+
+// The progress record of a run (its fields as `monitor --json` names them) that the
+// following `cgnp-coordinator monitor --json` writing into `monitor_log` printed last: it
+// prints every run it sees as a JSON list each time one changes. An empty object before
+// its first list; with several runs, the first.
+nlohmann::json LatestProgress(const std::string& monitor_log);
 
 // A DDS domain of the running test's own: 100 + the test's index among every test of this
 // binary, so that tests running at once (ctest -j) never share one.
