@@ -1,5 +1,6 @@
 #include "run_state.h"
 
+#include "run_outputs/checkpoint_file.h"
 #include "util/input_error.h"
 
 namespace cgnp {
@@ -20,14 +21,6 @@ std::vector<Individual> FromProto(const google::protobuf::RepeatedPtrField<pb::I
   std::vector<Individual> out;
   for (const pb::Individual& p : in) out.push_back(Individual{Genome(p.genome().begin(), p.genome().end()), p.fitness()});
   return out;
-}
-
-std::vector<GenerationRow> RowsFromProto(const google::protobuf::RepeatedPtrField<std::string>& in,
-                                         const std::string& where) {
-  std::vector<GenerationRow> rows;
-  for (const std::string& line : in)
-    rows.push_back(ParseGenerationRow(line, where + ": csv_rows[" + std::to_string(rows.size()) + "]"));
-  return rows;
 }
 
 // A checkpoint from before training_seconds: the rows' seconds (without the time lost to
@@ -80,7 +73,7 @@ RunState RunState::FromCheckpoint(const pb::Checkpoint& c, const TrainingPlan& p
   s.hc_local_max = c.hc_local_max_reached();
   s.evaluations = c.evaluations();
   s.ga_best = c.ga_best_fitness();
-  s.rows = RowsFromProto(c.csv_rows(), where);
+  s.rows = CheckpointRows(c, where);
   state.next_task_id = c.next_task_id();
   state.seconds_before = c.training_seconds() > 0 ? c.training_seconds() : SumOfRowSeconds(s.rows);
   state.quarantined.insert(c.quarantined_workers().begin(), c.quarantined_workers().end());

@@ -2,8 +2,10 @@
 #define CGNP_COORDINATOR_RUN_OUTPUTS_CHECKPOINT_FILE_H_
 
 #include <string>
+#include <vector>
 
 #include "proto/training.pb.h"
+#include "run_outputs/generations_csv.h"
 
 namespace cgnp {
 
@@ -22,6 +24,15 @@ void WriteCheckpoint(const std::string& path, const pb::Checkpoint& checkpoint);
 // the file when it is missing, not a checkpoint, or of another config or seed (naming both
 // hashes and --force).
 pb::Checkpoint ReadCheckpoint(const std::string& path, const std::string& config_hash);
+
+// Reads `path` whichever run it belongs to: for readers that only look at a run in progress
+// (the dashboard), never for one that continues it. Throws InputError naming the file when it
+// is missing or not a checkpoint.
+pb::Checkpoint ReadAnyCheckpoint(const std::string& path);
+
+// The generations.csv rows so far that `checkpoint` holds. Throws InputError naming `where`
+// and the row for one that does not parse.
+std::vector<GenerationRow> CheckpointRows(const pb::Checkpoint& checkpoint, const std::string& where);
 
 }  // namespace cgnp
 
