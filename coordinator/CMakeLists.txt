@@ -28,6 +28,9 @@ add_library(cgnp_training STATIC
   run_state.cc
   trainer.cc
   console_progress.cc
+  progress_table.cc
+  progress_reader.cc
+  stop_signal.cc
   worker_registry.cc
   dispatch_schedule.cc
   result_admission.cc

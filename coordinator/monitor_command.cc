@@ -1,7 +1,6 @@
 #include "monitor_command.h"
 
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <map>
 #include <thread>
@@ -9,15 +8,13 @@
 #include <nlohmann/json.hpp>
 
 #include "dds/dds_config.h"
-#include "dds/messages.h"
-#include "dds/topics.h"
+#include "progress_reader.h"
+#include "progress_table.h"
+#include "stop_signal.h"
 #include "util/json_text.h"
 
 namespace cgnp {
 namespace {
-
-std::atomic<bool> g_stop{false};
-extern "C" void OnStop(int) { g_stop = true; }
 
 nlohmann::json ToJson(const dds::Progress& p) {
   return {{"run_id", p.run_id},
@@ -46,56 +43,47 @@ void PrintTable(const std::map<std::string, dds::Progress>& runs) {
   std::fflush(stdout);
 }
 
+void PrintJson(const std::map<std::string, dds::Progress>& runs, int indent) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& [id, p] : runs) list.push_back(ToJson(p));
+  std::printf("%s", JsonText(list, indent).c_str());
+  std::fflush(stdout);
+}
+
 }  // namespace
 
 int RunMonitor(const MonitorOptions& options) {
   const std::string config = dds::SelectDdsConfig(options.dds_config);
   if (!options.json) std::fprintf(stderr, "%s\n", config.c_str());
-  dds::Entity participant = dds::CreateParticipant(options.domain);
-  dds::Entity topic = dds::CreateTopic(participant.get(), dds::TopicKind::kProgress);
-  dds::Entity reader = dds::CreateReader(participant.get(), topic.get(), dds::TopicKind::kProgress);
-  std::signal(SIGINT, OnStop);
-  std::signal(SIGTERM, OnStop);
-  std::map<std::string, dds::Progress> runs;
+  ProgressReader reader(options.domain);
+  CatchStopSignals();
+  ProgressTable table;
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   auto last_new = start;
-  while (!g_stop) {
+  while (!StopRequested()) {
     bool changed = false;
-    for (const dds::Progress& p : dds::TakeProgress(reader.get())) {
-      if (p.run_id.empty()) continue;
-      auto [it, inserted] = runs.try_emplace(p.run_id, p);
-      if (inserted) last_new = Clock::now();
-      else if (p.name.empty()) it->second.alive = p.alive;   // an instance-state change only
-      else it->second = p;
-      changed = true;
+    for (const dds::Progress& p : reader.Take()) {
+      const ProgressTable::Change change = table.Merge(p);
+      if (change == ProgressTable::Change::kNewRun) last_new = Clock::now();
+      changed = changed || change != ProgressTable::Change::kNone;
     }
     const double waited = std::chrono::duration<double>(Clock::now() - start).count();
     if (options.once) {
-      const bool settled = !runs.empty() && std::chrono::duration<double>(Clock::now() - last_new).count() > 0.5;
+      const bool settled =
+          !table.runs().empty() && std::chrono::duration<double>(Clock::now() - last_new).count() > 0.5;
       if (settled || waited > options.timeout_s) break;
     } else if (changed) {
-      if (options.json) {
-        nlohmann::json list = nlohmann::json::array();
-        for (const auto& [id, p] : runs) list.push_back(ToJson(p));
-        std::printf("%s", JsonText(list, 0).c_str());
-        std::fflush(stdout);
-      } else {
-        PrintTable(runs);
-      }
+      if (options.json) PrintJson(table.runs(), 0);
+      else PrintTable(table.runs());
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
   if (options.once) {
-    if (options.json) {
-      nlohmann::json list = nlohmann::json::array();
-      for (const auto& [id, p] : runs) list.push_back(ToJson(p));
-      std::printf("%s", JsonText(list).c_str());
-    } else {
-      PrintTable(runs);
-    }
+    if (options.json) PrintJson(table.runs(), 2);
+    else PrintTable(table.runs());
   }
-  return runs.empty() && options.once ? 1 : 0;
+  return table.runs().empty() && options.once ? 1 : 0;
 }
 
 }  // namespace cgnp

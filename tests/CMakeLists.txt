@@ -98,6 +98,7 @@ add_executable(cgnp_coordinator_tests
   coordinator/dispatch_schedule_test.cc
   coordinator/worker_wait_test.cc
   coordinator/result_admission_test.cc
+  coordinator/progress_table_test.cc
 )
 target_link_libraries(cgnp_coordinator_tests PRIVATE cgnp_training cgnp_test_support GTest::gtest_main)
 target_compile_definitions(cgnp_coordinator_tests PRIVATE CGNP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

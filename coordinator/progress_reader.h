@@ -1,0 +1,30 @@
+#ifndef CGNP_COORDINATOR_PROGRESS_READER_H_
+#define CGNP_COORDINATOR_PROGRESS_READER_H_
+
+#include <vector>
+
+#include "dds/entity.h"
+#include "dds/progress.h"
+
+namespace cgnp {
+
+// A reader of cgnp_progress on `domain`, the topic being durable: a reader created late
+// still gets every live run's last record. The DDS config must have been chosen first
+// (dds::SelectDdsConfig). What `monitor` and `dashboard` read the runs through.
+class ProgressReader {
+ public:
+  explicit ProgressReader(int domain);
+
+  // The records that arrived since the last call (dds::TakeProgress: malformed samples are
+  // dropped there), for a ProgressTable to fold in.
+  std::vector<dds::Progress> Take();
+
+ private:
+  dds::Entity participant_;
+  dds::Entity topic_;
+  dds::Entity reader_;
+};
+
+}  // namespace cgnp
+
+#endif  // CGNP_COORDINATOR_PROGRESS_READER_H_
