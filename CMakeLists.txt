@@ -37,6 +37,7 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FUZZYLITE REQUIRED IMPORTED_TARGET fuzzylite)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)   # the dashboard's HTTP server
 # Only for tests and benchmarks: a product build needs neither.
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)      # GTest::gtest_main, GTest::gmock

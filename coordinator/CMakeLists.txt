@@ -58,6 +58,21 @@ add_library(cgnp_report STATIC
 target_include_directories(cgnp_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cgnp_report PUBLIC cgnp_training cgnp_render PkgConfig::CAIRO)
 
+# The web dashboard: its pages compiled in, served by cpp-httplib (Debian's
+# libcpp-httplib-dev), the runs read through run_outputs/ and cgnp_progress.
+add_library(cgnp_dashboard STATIC
+  dashboard/dashboard_command.cc
+  dashboard/http_server.cc
+  dashboard/listen_address.cc
+  dashboard/live_history.cc
+  dashboard/pages.cc
+  dashboard/routes.cc
+  dashboard/run_folders.cc
+  dashboard/runs_json.cc
+)
+target_include_directories(cgnp_dashboard PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(cgnp_dashboard PUBLIC cgnp_training PRIVATE PkgConfig::HTTPLIB)
+
 add_executable(cgnp-coordinator
   main.cc
   train_command.cc
@@ -65,7 +80,7 @@ add_executable(cgnp-coordinator
   monitor_command.cc
   report_command.cc
 )
-target_link_libraries(cgnp-coordinator PRIVATE cgnp_training cgnp_report CLI11::CLI11)
+target_link_libraries(cgnp-coordinator PRIVATE cgnp_training cgnp_report cgnp_dashboard CLI11::CLI11)
 install(TARGETS cgnp-coordinator RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # The dispatch benchmark (cgnp-dispatch-bench).

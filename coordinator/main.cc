@@ -1,9 +1,11 @@
 // cgnp-coordinator: trains CGNP networks (GA, then hill climbing), evaluating genomes on
-// workers over DDS or in this process; and monitors the runs on a DDS domain.
+// workers over DDS or in this process; monitors the runs on a DDS domain, in the console or
+// in a browser (dashboard).
 #include <iostream>
 
 #include <CLI/CLI.hpp>
 
+#include "dashboard/dashboard_command.h"
 #include "monitor_command.h"
 #include "report_command.h"
 #include "train_command.h"
@@ -56,6 +58,17 @@ int main(int argc, char** argv) {
   mon->add_option("--domain", monitor.domain, "DDS domain id (default 0)")->check(CLI::Range(0, 232))->envname("CGNP_DOMAIN");
   mon->add_option("--dds-config", monitor.dds_config, "Cyclone DDS config (default: configs/dds/loopback.xml)");
 
+  cgnp::DashboardOptions dashboard;
+  CLI::App* dash = app.add_subcommand("dashboard", "Serve a web view of the runs in folders and on a DDS domain");
+  dash->add_option("--runs", dashboard.runs, "A folder of run folders (train --out, a pipeline's, several)");
+  dash->add_option("--listen", dashboard.listen,
+                   std::string("ADDR:PORT to serve on; port 0 picks a free one (default ") + cgnp::kDefaultListen +
+                       "); a non-loopback address needs --token");
+  dash->add_option("--token", dashboard.token, "A secret every request must carry (?token=...), 16+ characters")
+      ->envname("CGNP_DASHBOARD_TOKEN");
+  dash->add_option("--domain", dashboard.domain, "DDS domain id (default 0)")->check(CLI::Range(0, 232))->envname("CGNP_DOMAIN");
+  dash->add_option("--dds-config", dashboard.dds_config, "Cyclone DDS config (default: configs/dds/loopback.xml)");
+
   cgnp::ReportOptions report;
   CLI::App* rep = cgnp::AddReportCommand(app, report);
 
@@ -70,6 +83,7 @@ int main(int argc, char** argv) {
   try {
     if (cmd->parsed()) return cgnp::RunTrain(train);
     if (rep->parsed()) return cgnp::RunReport(report);
+    if (dash->parsed()) return cgnp::RunDashboard(dashboard);
     return cgnp::RunMonitor(monitor);
   } catch (const cgnp::InputError& e) {
     std::cerr << "cgnp-coordinator: " << e.what() << "\n";

@@ -104,6 +104,19 @@ target_link_libraries(cgnp_coordinator_tests PRIVATE cgnp_training cgnp_test_sup
 target_compile_definitions(cgnp_coordinator_tests PRIVATE CGNP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(cgnp_coordinator_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit TIMEOUT 120)
 
+# Unit tests of the dashboard (tests/coordinator/dashboard mirrors coordinator/dashboard): its
+# JSON from run folders and progress records, its flags, and its HTTP server on 127.0.0.1 (a
+# port the system picks) in this process. No DDS.
+add_executable(cgnp_dashboard_tests
+  coordinator/dashboard/http_server_test.cc
+  coordinator/dashboard/listen_address_test.cc
+  coordinator/dashboard/live_history_test.cc
+  coordinator/dashboard/run_folders_test.cc
+  coordinator/dashboard/runs_json_test.cc
+)
+target_link_libraries(cgnp_dashboard_tests PRIVATE cgnp_dashboard cgnp_test_support PkgConfig::HTTPLIB GTest::gtest_main)
+gtest_discover_tests(cgnp_dashboard_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit TIMEOUT 60)
+
 # Unit tests of the reports' figures (tests/coordinator/report mirrors coordinator/report):
 # the held-out scenario, the aggregation over training seeds and what training added; no
 # files, no processes.

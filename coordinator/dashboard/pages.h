@@ -1,0 +1,23 @@
+#ifndef CGNP_COORDINATOR_DASHBOARD_PAGES_H_
+#define CGNP_COORDINATOR_DASHBOARD_PAGES_H_
+
+#include <string>
+#include <string_view>
+
+namespace cgnp {
+
+// The dashboard's pages, compiled into the binary: nothing is loaded from elsewhere, at run
+// time or ever (no CDN; vanilla JavaScript, charts as inline SVG). The pages are shells that
+// app.js fills from the JSON endpoints and keeps up to date by polling them.
+
+// The runs page (/) and a run's page (/run?id=ID). `asset_query` is appended to the URLs of
+// app.js and style.css: "?token=T" when the dashboard has a token, so that they load too.
+std::string RunsPage(const std::string& asset_query);
+std::string RunPage(const std::string& asset_query);
+
+std::string_view AppScript();    // /app.js
+std::string_view StyleSheet();   // /style.css
+
+}  // namespace cgnp
+
+#endif  // CGNP_COORDINATOR_DASHBOARD_PAGES_H_

@@ -1,0 +1,23 @@
+#ifndef CGNP_COORDINATOR_DASHBOARD_ROUTES_H_
+#define CGNP_COORDINATOR_DASHBOARD_ROUTES_H_
+
+#include <functional>
+#include <string>
+
+#include "dashboard/http_server.h"
+#include "dashboard/runs_json.h"
+
+namespace cgnp {
+
+// What the dashboard answers to a GET that HttpServer admitted:
+//   /                the runs page          /run?id=ID     a run's page
+//   /app.js          the script             /style.css     the style sheet
+//   /api/runs        RunsJson               /api/run?id=ID RunJson (404 for an unknown id)
+// anything else 404. `view` is asked only by the JSON endpoints (it walks --runs); `token`
+// is the dashboard's, "" for none, and goes into the pages' asset URLs.
+HttpResponse AnswerDashboard(const HttpRequest& request, const std::function<DashboardView()>& view,
+                             const std::string& token);
+
+}  // namespace cgnp
+
+#endif  // CGNP_COORDINATOR_DASHBOARD_ROUTES_H_

@@ -1,0 +1,121 @@
+#include "dashboard/runs_json.h"
+
+#include <algorithm>
+#include <filesystem>
+
+namespace cgnp {
+namespace {
+
+using nlohmann::json;
+
+constexpr char kFolderPrefix[] = "folder/";
+constexpr char kDdsPrefix[] = "dds/";
+
+// A run without a summary has no config name on disk: its folder says which stage it is,
+// the parent's for a seed of `train --seeds` (seed_<S>).
+std::string StageOfFolder(const FolderRun& run) {
+  const std::filesystem::path dir(run.dir);
+  const std::string last = dir.filename().string();
+  return last.rfind("seed_", 0) == 0 ? dir.parent_path().filename().string() : last;
+}
+
+double BestOfRows(const std::vector<GenerationRow>& rows) {
+  double best = rows.front().max;
+  for (const GenerationRow& row : rows) best = std::max(best, row.max);
+  return best;
+}
+
+void AddSummary(json& row, const FolderRun& run, const RunSummary& s) {
+  row.update({{"stage", s.name}, {"status", s.status}, {"phase", s.status}, {"evaluations", s.evaluations},
+              {"workers", s.workers_seen}, {"elapsed_s", s.wall_seconds}, {"message", s.message}});
+  if (s.done()) row["best"] = s.best_fitness;
+  else if (!run.rows.empty()) row["best"] = BestOfRows(run.rows);
+  if (!run.rows.empty()) row["generation"] = run.rows.back().generation;
+  else if (s.generation >= 0) row["generation"] = s.generation;
+  if (s.done() && !run.rows.empty()) row["generations"] = run.rows.back().generation - s.hc_rounds;
+}
+
+void AddCheckpoint(json& row, const FolderRun& run) {
+  row.update({{"stage", StageOfFolder(run)}, {"status", "unfinished"}, {"phase", run.checkpoint_phase},
+              {"elapsed_s", run.checkpoint_seconds}});
+  if (run.checkpoint_phase == "hill_climbing") row["generations"] = run.checkpoint_generation;
+  if (run.rows.empty()) return;
+  row.update({{"generation", run.rows.back().generation}, {"evaluations", run.rows.back().evaluations},
+              {"best", BestOfRows(run.rows)}});
+}
+
+json EmptyRow(const std::string& id, const std::string& source, const std::string& name) {
+  json row = {{"id", id}, {"source", source}, {"name", name}};
+  for (const char* key : {"stage", "phase", "generation", "generations", "best", "mean", "evaluations", "evaluations_total", "workers",
+                          "elapsed_s", "eta_s", "status", "message"})
+    row[key] = nullptr;
+  return row;
+}
+
+json FolderRow(const FolderRun& run) {
+  json row = EmptyRow(kFolderPrefix + run.name, "folder", run.name);
+  if (run.summary) AddSummary(row, run, *run.summary);
+  else AddCheckpoint(row, run);
+  if (!run.error.empty()) {
+    row["status"] = "unreadable";
+    row["message"] = run.error;
+  }
+  return row;
+}
+
+// A live run's status: how it ended when it said so, else whether its coordinator is still
+// there (a run whose writer is gone without a last word was lost).
+std::string LiveStatus(const dds::Progress& p) {
+  if (p.phase == "done" || p.phase == "failed" || p.phase == "interrupted") return p.phase;
+  return p.alive ? "running" : "lost";
+}
+
+json LiveRow(const dds::Progress& p) {
+  json row = EmptyRow(kDdsPrefix + p.run_id, "dds", p.run_id);
+  row.update({{"stage", p.name}, {"phase", p.phase}, {"generation", p.generation}, {"generations", p.generations},
+              {"best", p.best}, {"mean", p.mean}, {"evaluations", p.evaluations_done},
+              {"evaluations_total", p.evaluations_total}, {"workers", p.workers_alive}, {"elapsed_s", p.elapsed_s},
+              {"status", LiveStatus(p)}, {"message", p.message}});
+  if (p.eta_s >= 0) row["eta_s"] = p.eta_s;
+  return row;
+}
+
+json FolderCurve(const FolderRun& run) {
+  json curve = json::array();
+  for (const GenerationRow& r : run.rows)
+    curve.push_back({{"generation", r.generation}, {"max", r.max}, {"mean", r.mean}, {"min", r.min}});
+  return curve;
+}
+
+json LiveCurve(const LiveHistory* history, const std::string& run_id) {
+  json curve = json::array();
+  if (history == nullptr) return curve;
+  for (const LivePoint& p : history->Points(run_id))
+    curve.push_back({{"generation", p.generation}, {"max", p.best}, {"mean", p.mean}});
+  return curve;
+}
+
+bool StartsWith(const std::string& text, const std::string& prefix) { return text.rfind(prefix, 0) == 0; }
+
+}  // namespace
+
+json RunsJson(const DashboardView& view) {
+  json runs = json::array();
+  for (const FolderRun& run : view.folders) runs.push_back(FolderRow(run));
+  for (const auto& [id, p] : view.live) runs.push_back(LiveRow(p));
+  return {{"runs", runs}};
+}
+
+std::optional<json> RunJson(const DashboardView& view, const std::string& id) {
+  if (StartsWith(id, kFolderPrefix)) {
+    const std::string name = id.substr(sizeof kFolderPrefix - 1);
+    for (const FolderRun& run : view.folders)
+      if (run.name == name) return json{{"run", FolderRow(run)}, {"curve", FolderCurve(run)}};
+  } else if (StartsWith(id, kDdsPrefix)) {
+    const auto it = view.live.find(id.substr(sizeof kDdsPrefix - 1));
+    if (it != view.live.end()) return json{{"run", LiveRow(it->second)}, {"curve", LiveCurve(view.history, it->first)}};
+  }
+  return std::nullopt;
+}
+
+}  // namespace cgnp
