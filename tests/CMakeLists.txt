@@ -147,8 +147,9 @@ add_executable(cgnp_integration_tests
   integration/security_test.cc
   integration/capture_test.cc
   integration/container_test.cc
+  integration/dashboard_test.cc
 )
-target_link_libraries(cgnp_integration_tests PRIVATE cgnp_dds cgnp cgnp_test_support GTest::gtest_main)
+target_link_libraries(cgnp_integration_tests PRIVATE cgnp_dds cgnp cgnp_test_support PkgConfig::HTTPLIB GTest::gtest_main)
 target_compile_definitions(cgnp_integration_tests PRIVATE
   CGNP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CGNP_WORKER_BIN="$<TARGET_FILE:cgnp-worker>"

@@ -323,6 +323,20 @@ std::vector<Case> Cases() {
        {"train", "--config", "{d}/c.textproto", "--out", "{d}/c.textproto", "--in-process"},
        "{d}/c.textproto: --out is not a folder"},
       {"monitor_timeout_nan", kCoordinator, {}, {"monitor", "--once", "--timeout", "nan"}, "--timeout"},
+      // A non-loopback address is TEST-NET-1 (192.0.2.1), on no interface of this machine: were
+      // the check ever lost, the bind would fail rather than listen beyond loopback.
+      {"dashboard_listen_host_name", kCoordinator, {}, {"dashboard", "--listen", "localhost:8416"},
+       "--listen localhost:8416: "},
+      {"dashboard_listen_no_port", kCoordinator, {}, {"dashboard", "--listen", "127.0.0.1"}, "--listen 127.0.0.1: "},
+      {"dashboard_listen_port_above_65535", kCoordinator, {}, {"dashboard", "--listen", "127.0.0.1:70000"},
+       "--listen 127.0.0.1:70000: "},
+      {"dashboard_not_loopback_without_token", kCoordinator, {}, {"dashboard", "--listen", "192.0.2.1:0"},
+       "--listen 192.0.2.1: "},
+      {"dashboard_token_short", kCoordinator, {}, {"dashboard", "--listen", "192.0.2.1:0", "--token", "abc"},
+       "--token: "},
+      {"dashboard_runs_not_a_folder", kCoordinator, {{"c.textproto", "x"}},
+       {"dashboard", "--runs", "{d}/c.textproto", "--listen", "127.0.0.1:0"}, "{d}/c.textproto: --runs"},
+      {"dashboard_domain_999", kCoordinator, {}, {"dashboard", "--domain", "999"}, "--domain"},
       {"report_heldout_seed_negative", kCoordinator, {}, {"report", "--stage-dir", "{d}", "--heldout-seed", "-1"},
        "--heldout-seed"},
 
