@@ -81,9 +81,12 @@ function duration(s) {
   return (h ? h + 'h ' : '') + (h || m ? m + 'm ' : '') + r + 's';
 }
 
+// "g/G" in the GA, "G + r hc" once hill climbing has done r rounds.
 function generation(run) {
   if (run.generation === null) return '';
-  return run.generations === null ? String(run.generation) : run.generation + '/' + run.generations;
+  if (run.generations === null) return String(run.generation);
+  if (run.generation > run.generations) return run.generations + ' + ' + (run.generation - run.generations) + ' hc';
+  return run.generation + '/' + run.generations;
 }
 
 function cell(tr, content, cls) {
