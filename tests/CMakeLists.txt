@@ -155,7 +155,10 @@ target_compile_definitions(cgnp_integration_tests PRIVATE
   CGNP_WORKER_BIN="$<TARGET_FILE:cgnp-worker>"
   CGNP_COORDINATOR_BIN="$<TARGET_FILE:cgnp-coordinator>")
 add_dependencies(cgnp_integration_tests cgnp-worker cgnp-coordinator)
-gtest_discover_tests(cgnp_integration_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration TIMEOUT 240)
+# Skipped, and shown as skipped, where a test's optional tool is missing (the dashboard's
+# browser test without Debian's chromium).
+gtest_discover_tests(cgnp_integration_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS integration TIMEOUT 240 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 
 # Malformed inputs of every kind given to both real binaries: exit 2 naming the file, within 5 s.
 add_executable(cgnp_malformed_input_tests integration/malformed_input_test.cc)

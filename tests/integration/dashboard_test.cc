@@ -1,7 +1,10 @@
 // `cgnp-coordinator dashboard` as a real process on 127.0.0.1 (a port the system picks),
 // fetched over HTTP: a run trained in-process shows in the runs JSON with the values of its
 // summary.json and its generations.csv as its curve; a run trained over DDS shows live, its
-// curve gaining points, then as done.
+// curve gaining points, then as done; and, where Debian's chromium is installed, the page
+// renders the runs table in a headless browser that can reach loopback only.
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 #include <httplib.h>
 
@@ -174,6 +177,43 @@ TEST_F(DashboardTest, ARunOverDdsShowsLiveItsCurveGainingPointsThenAsDone) {
   ASSERT_FALSE(folder.is_null());
   EXPECT_EQ(folder["best"], summary["best_fitness"]);
   EXPECT_EQ(folder["status"], "done");
+}
+
+constexpr char kChromium[] = "/usr/bin/chromium";
+
+// The page at `url` after its script ran, as headless Chromium dumps it. Chromium reaches
+// nothing but loopback: every other host name resolves to nothing, any other address goes
+// to a proxy on a closed local port, and its background services are off.
+std::string RenderedPage(const TempDir& dir, const std::string& url) {
+  Process chromium({kChromium, "--headless=new", "--no-sandbox", "--disable-gpu", "--no-first-run",
+                    "--disable-background-networking", "--disable-component-update", "--disable-sync",
+                    "--disable-default-apps", "--disable-extensions", "--disable-domain-reliability", "--no-pings",
+                    "--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1", "--proxy-server=127.0.0.1:9",
+                    "--user-data-dir=" + (dir / "chromium"), "--virtual-time-budget=3000", "--dump-dom", url},
+                   dir / "chromium.log");
+  EXPECT_EQ(chromium.Wait(seconds(30)), 0) << ReadText(dir / "chromium.log");
+  return ReadText(dir / "chromium.log");
+}
+
+TEST_F(DashboardTest, TheRunsPageRendersTheTableInAHeadlessBrowser) {
+  if (access(kChromium, X_OK) != 0) GTEST_SKIP() << kChromium << " is not installed (Debian's chromium)";
+  // A finished run's files: the smoke run's, pinned in tests/data/golden (whose
+  // generations.csv is kept without its seconds column, put back here).
+  std::filesystem::create_directories(dir_ / "runs/smoke");
+  std::filesystem::copy_file(SourcePath("tests/data/golden/smoke/summary.json"), dir_ / "runs/smoke/summary.json");
+  std::ifstream golden(SourcePath("tests/data/golden/smoke/generations.csv"));
+  std::ofstream csv(dir_ / "runs/smoke/generations.csv");
+  std::string line;
+  for (bool header = true; std::getline(golden, line); header = false) csv << line << (header ? ",seconds" : ",0") << "\n";
+  csv.close();
+  StartDashboard();
+  const std::string page = RenderedPage(dir_, "http://127.0.0.1:" + std::to_string(port_) + "/");
+  EXPECT_NE(page.find("<tr data-id=\"folder/smoke\"><td><a href=\"/run?id=folder%2Fsmoke\">smoke</a></td>"),
+            std::string::npos)
+      << page;
+  EXPECT_NE(page.find("<td class=\"num\">4 + 2 hc</td><td class=\"num\">2.59389</td><td class=\"num\">396</td>"),
+            std::string::npos);   // generation, best_fitness to 6 digits, evaluations
+  EXPECT_NE(page.find("<td class=\"status done\">done</td>"), std::string::npos);
 }
 
 }  // namespace
