@@ -77,9 +77,11 @@ int RunDashboard(const DashboardOptions& options) {
   std::fflush(stdout);
   CatchStopSignals();
   std::thread serving([&] { server.Serve(); });
+  // Often: cgnp_progress keeps one record per run (KEEP_LAST 1), so a record not taken
+  // before the run's next one is lost to the curve; an empty take costs next to nothing.
   while (!StopRequested()) {
     live.Fold(reader.Take());
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   server.Stop();
   serving.join();

@@ -151,20 +151,15 @@ TEST_F(DashboardTest, ARunOverDdsShowsLiveItsCurveGainingPointsThenAsDone) {
   Process coordinator(TrainCommand(config, dir_ / "runs/live", TestDomain()), dir_ / "coordinator.log");
   std::string id;
   ASSERT_TRUE(WaitFor([&] { return !(id = LiveId("live")).empty(); }, seconds(30))) << ReadText(dir_ / "dashboard.log");
-  std::size_t points_seen = 0;
-  bool gained = false;
-  const auto points = [&] {
+  // The curve as the dashboard answers it now.
+  const auto curve = [&] {
     const json run = GetJson("/api/run?id=" + QueryValue(id));
-    return run.is_null() ? std::size_t{0} : run["curve"].size();
+    return run.is_null() ? json::array() : run["curve"];
   };
-  ASSERT_TRUE(WaitFor(
-      [&] {
-        const std::size_t now = points();
-        gained = gained || (points_seen > 0 && now > points_seen);
-        points_seen = std::max(points_seen, now);
-        return gained;
-      },
-      seconds(60)));
+  const std::size_t first = curve().size();
+  bool gained = false;
+  WaitFor([&] { return (gained = curve().size() > first) || !coordinator.running(); }, seconds(60));
+  EXPECT_TRUE(gained) << "the curve gained no point while the run went";
   ASSERT_EQ(coordinator.Wait(seconds(60)), 0) << ReadText(dir_ / "coordinator.log");
 
   json live;
@@ -173,6 +168,10 @@ TEST_F(DashboardTest, ARunOverDdsShowsLiveItsCurveGainingPointsThenAsDone) {
   const json summary = Summary(dir_ / "runs/live");
   EXPECT_EQ(live["best"], summary["best_fitness"]);
   EXPECT_EQ(live["generations"], 8);
+  const json points = curve();
+  ASSERT_GE(points.size(), 3u);
+  for (std::size_t i = 1; i < points.size(); ++i) EXPECT_GT(points[i]["generation"], points[i - 1]["generation"]);
+  EXPECT_EQ(points.back()["max"], summary["best_fitness"]);
   const json folder = Row("folder/live");
   ASSERT_FALSE(folder.is_null());
   EXPECT_EQ(folder["best"], summary["best_fitness"]);
