@@ -65,7 +65,7 @@ std::vector<fs::path> FindRunFolders(const fs::path& root) {
   fs::recursive_directory_iterator it(root, fs::directory_options::skip_permission_denied, error);
   for (; !error && it != fs::recursive_directory_iterator(); it.increment(error)) {
     if (found.size() >= kMaxRunFolders) break;
-    if (it.depth() >= kRunFolderDepth) it.disable_recursion_pending();
+    if (it.depth() + 1 >= kRunFolderDepth) it.disable_recursion_pending();   // depth 0: a child of root
     std::error_code type_error;
     if (it->is_symlink(type_error) || !it->is_directory(type_error)) continue;
     if (IsRunFolder(it->path())) found.push_back(it->path());

@@ -42,11 +42,13 @@ TEST(RunFoldersTest, FindsEveryRunFolderBelowTheRootByName) {
   WriteFinished(root.path() / "tiny" / "keeper");
   WriteUnderWay(root.path() / "tiny" / "defending" / "seed_3", 1);
   fs::create_directories(root.path() / "tiny" / "empty");
-  fs::create_directories(root.path() / "a" / "b" / "c" / "d" / "e");
-  WriteFinished(root.path() / "a" / "b" / "c" / "d" / "e" / "too_deep");
+  WriteFinished(root.path() / "a" / "b" / "c" / "deep");          // kRunFolderDepth folders down
+  WriteFinished(root.path() / "a" / "b" / "c" / "d" / "too_deep");
   RunFolders folders(root.path());
-  const std::vector<FolderRun> runs = folders.Scan();
-  ASSERT_EQ(runs.size(), 2u);
+  std::vector<FolderRun> runs = folders.Scan();
+  ASSERT_EQ(runs.size(), 3u);
+  EXPECT_EQ(runs[0].name, "a/b/c/deep");
+  runs.erase(runs.begin());
   EXPECT_EQ(runs[0].name, "tiny/defending/seed_3");
   EXPECT_EQ(runs[1].name, "tiny/keeper");
   ASSERT_TRUE(runs[1].summary);
