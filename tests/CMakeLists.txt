@@ -98,10 +98,24 @@ add_executable(cgnp_coordinator_tests
   coordinator/dispatch_schedule_test.cc
   coordinator/worker_wait_test.cc
   coordinator/result_admission_test.cc
+  coordinator/progress_table_test.cc
 )
 target_link_libraries(cgnp_coordinator_tests PRIVATE cgnp_training cgnp_test_support GTest::gtest_main)
 target_compile_definitions(cgnp_coordinator_tests PRIVATE CGNP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(cgnp_coordinator_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit TIMEOUT 120)
+
+# Unit tests of the dashboard (tests/coordinator/dashboard mirrors coordinator/dashboard): its
+# JSON from run folders and progress records, its flags, and its HTTP server on 127.0.0.1 (a
+# port the system picks) in this process. No DDS.
+add_executable(cgnp_dashboard_tests
+  coordinator/dashboard/http_server_test.cc
+  coordinator/dashboard/listen_address_test.cc
+  coordinator/dashboard/live_history_test.cc
+  coordinator/dashboard/run_folders_test.cc
+  coordinator/dashboard/runs_json_test.cc
+)
+target_link_libraries(cgnp_dashboard_tests PRIVATE cgnp_dashboard cgnp_test_support PkgConfig::HTTPLIB GTest::gtest_main)
+gtest_discover_tests(cgnp_dashboard_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit TIMEOUT 60)
 
 # Unit tests of the reports' figures (tests/coordinator/report mirrors coordinator/report):
 # the held-out scenario, the aggregation over training seeds and what training added; no
@@ -133,14 +147,18 @@ add_executable(cgnp_integration_tests
   integration/security_test.cc
   integration/capture_test.cc
   integration/container_test.cc
+  integration/dashboard_test.cc
 )
-target_link_libraries(cgnp_integration_tests PRIVATE cgnp_dds cgnp cgnp_test_support GTest::gtest_main)
+target_link_libraries(cgnp_integration_tests PRIVATE cgnp_dds cgnp cgnp_test_support PkgConfig::HTTPLIB GTest::gtest_main)
 target_compile_definitions(cgnp_integration_tests PRIVATE
   CGNP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CGNP_WORKER_BIN="$<TARGET_FILE:cgnp-worker>"
   CGNP_COORDINATOR_BIN="$<TARGET_FILE:cgnp-coordinator>")
 add_dependencies(cgnp_integration_tests cgnp-worker cgnp-coordinator)
-gtest_discover_tests(cgnp_integration_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration TIMEOUT 240)
+# Skipped, and shown as skipped, where a test's optional tool is missing (the dashboard's
+# browser test without Debian's chromium).
+gtest_discover_tests(cgnp_integration_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS integration TIMEOUT 240 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 
 # Malformed inputs of every kind given to both real binaries: exit 2 naming the file, within 5 s.
 add_executable(cgnp_malformed_input_tests integration/malformed_input_test.cc)
