@@ -28,6 +28,7 @@ add_library(cgnp_util STATIC
   util/text_proto.cc
   util/thread_pool.cc
   util/json_text.cc
+  util/log_limiter.cc
   util/number_text.cc
   util/child_process.cc
 )
@@ -64,6 +65,7 @@ add_library(cgnp_dds STATIC
   dds/topics.cc
   dds/message_conversion.cc
   dds/messages.cc
+  dds/writer_identity.cc
 )
 target_include_directories(cgnp_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cgnp_dds PUBLIC cgnp_idl CycloneDDS::ddsc cgnp_util PRIVATE pugixml::pugixml)

@@ -6,6 +6,7 @@
 
 #include "cgnp.h"
 #include "dds/topics.h"
+#include "dds/writer_identity.h"
 #include "util/build_info.h"
 #include "util/hash.h"
 
@@ -14,17 +15,17 @@ namespace {
 
 constexpr auto kPoll = std::chrono::milliseconds(100);
 
-std::string GuidText(const dds_guid_t& guid) {
-  return std::string(reinterpret_cast<const char*>(guid.v), sizeof guid.v);
-}
+// How often workers whose status writer went without a word are looked for: each look asks
+// Cyclone about every live worker's writer.
+constexpr auto kExpiryCheck = std::chrono::milliseconds(500);
+// A run definition disposed or replaced by another writer is written again at most this often,
+// so that a flood of disposes cannot make the coordinator flood the domain in turn.
+constexpr auto kReassertInterval = std::chrono::milliseconds(100);
 
-// The GUID of the participant of the writer behind `publication` (as `reader` matched it).
-std::string ParticipantOf(dds_entity_t reader, dds_instance_handle_t publication) {
-  dds_builtintopic_endpoint_t* endpoint = dds_get_matched_publication_data(reader, publication);
-  if (!endpoint) return "";
-  const std::string key = GuidText(endpoint->participant_key);
-  dds_builtintopic_free_endpoint(endpoint);
-  return key;
+// Keeps only the run definition samples of this run (`arg`: its id), before they are stored.
+bool ForThisRun(const void* sample, void* arg) {
+  const auto* run = static_cast<const cgnp_RunDefinition*>(sample);
+  return run->run_id != nullptr && *static_cast<const std::string*>(arg) == run->run_id;
 }
 
 std::string NewRunId(const std::string& name) {
@@ -54,6 +55,10 @@ DdsDispatcher::DdsDispatcher(dds_entity_t participant, const pb::RunDefinition& 
   result_topic_ = dds::CreateTopic(participant, TopicKind::kResults);
   status_topic_ = dds::CreateTopic(participant, TopicKind::kWorkerStatus);
   run_writer_ = dds::CreateWriter(participant, run_topic_.get(), TopicKind::kRunDefinition);
+  // Reads its own run's definition back, to notice another writer disposing or replacing it.
+  dds::Check(dds_set_topic_filter_and_arg(run_topic_.get(), ForThisRun, &run_id_), "setting the run filter");
+  run_reader_ = dds::CreateReader(participant, run_topic_.get(), TopicKind::kRunDefinition);
+  own_guid_ = dds::ParticipantGuid(participant);
   result_reader_ = dds::CreateReader(participant, result_topic_.get(), TopicKind::kResults);
   status_reader_ = dds::CreateReader(participant, status_topic_.get(), TopicKind::kWorkerStatus);
   waitset_ = dds::Entity(dds::Check(dds_create_waitset(participant), "creating a waitset"));
@@ -62,7 +67,8 @@ DdsDispatcher::DdsDispatcher(dds_entity_t participant, const pb::RunDefinition& 
   dds::Check(dds_waitset_attach(waitset_.get(), result_condition_.get(), 0), "attaching");
   dds::Check(dds_waitset_attach(waitset_.get(), status_condition_.get(), 0), "attaching");
   PublishRunDefinition();
-  spdlog::info("run {} published (definition {}, fingerprint \"{}\")", run_id_, Hex64(content_hash_), kBuildFingerprint);
+  spdlog::info("run {} published (definition {}, fingerprint \"{}\") by participant {}", run_id_, Hex64(content_hash_),
+               kBuildFingerprint, dds::GuidHex(own_guid_));
 }
 
 DdsDispatcher::~DdsDispatcher() {
@@ -93,16 +99,47 @@ void DdsDispatcher::Quarantine(const std::string& worker) {
 }
 
 void DdsDispatcher::ReadStatus() {
+  const auto alive = [&](dds_instance_handle_t h) { return dds::WriterMatched(status_reader_.get(), h); };
+  const auto now = Clock::now();
   for (const dds::WorkerStatusMsg& s : dds::TakeWorkerStatus(status_reader_.get())) {
     const WorkerRegistry::Change change =
-        registry_.Observe(s, [&] { return ParticipantOf(status_reader_.get(), s.publication_handle); });
-    if (!change.ignored.empty()) spdlog::warn("ignoring worker {}: {}", s.worker_id, change.ignored);
+        registry_.Observe(s, [&] { return dds::WriterParticipant(status_reader_.get(), s.publication_handle); }, alive);
+    if (change.impostor && drop_log_.Allow("impostor status", now))
+      spdlog::warn("worker {}: a status from another participant than the live one that advertised it; dropped "
+                   "(impostor_statuses counts them){}", s.worker_id, drop_log_.Suppressed("impostor status"));
+    if (!change.ignored.empty() && drop_log_.Allow("ignored worker", now))
+      spdlog::warn("ignoring worker {}: {}{}", s.worker_id, change.ignored, drop_log_.Suppressed("ignored worker"));
     if (change.joined) spdlog::info("worker {} joined ({} threads, capacity {})", s.worker_id, s.threads, s.capacity);
-    if (change.gone) {
-      spdlog::warn("worker {} is gone; its {} tasks go to others", s.worker_id, change.released.size());
-      RequeueAll(change.released, "worker gone");
-    }
+    if (change.gone) Gone(s.worker_id, change);
   }
+  if (now < next_expiry_check_) return;
+  next_expiry_check_ = now + kExpiryCheck;
+  for (const auto& [id, change] : registry_.Expire(alive)) Gone(id, change);
+}
+
+void DdsDispatcher::Gone(const std::string& id, const WorkerRegistry::Change& change) {
+  spdlog::warn("worker {} is gone; its {} tasks go to others", id, change.released.size());
+  RequeueAll(change.released, "worker gone");
+}
+
+void DdsDispatcher::ReadRunDefinition() {
+  const auto now = Clock::now();
+  for (const dds::RunDefinitionMsg& r : dds::TakeRunDefinitions(run_reader_.get())) {
+    if (r.run_id != run_id_) continue;
+    const std::string writer = dds::WriterParticipant(run_reader_.get(), r.publication_handle);
+    // Its own samples are the only ones that may change the instance; a state change whose
+    // writer is unknown (it left) is somebody's dispose or unregistration all the same.
+    if (!writer.empty() && writer == own_guid_) continue;
+    reassert_due_ = true;
+  }
+  if (!reassert_due_ || now < next_reassert_) return;
+  reassert_due_ = false;
+  next_reassert_ = now + kReassertInterval;
+  ++reasserts_;
+  if (drop_log_.Allow("reassert", now))
+    spdlog::warn("run {}: its definition was disposed or replaced by another participant; published again{}",
+                 run_id_, drop_log_.Suppressed("reassert"));
+  PublishRunDefinition();
 }
 
 void DdsDispatcher::RequeueAll(const std::set<std::uint64_t>& held, const char* why) {
@@ -110,16 +147,16 @@ void DdsDispatcher::RequeueAll(const std::set<std::uint64_t>& held, const char* 
     if (schedule_.Requeue(task_id)) spdlog::debug("task {} back in the queue: {}", task_id, why);
 }
 
-std::string DdsDispatcher::WriterParticipant(dds_instance_handle_t publication) {
+std::string DdsDispatcher::ResultWriterParticipant(dds_instance_handle_t publication) {
   auto known = participant_of_.find(publication);
   if (known == participant_of_.end() || known->second.empty())
-    known = participant_of_.insert_or_assign(publication, ParticipantOf(result_reader_.get(), publication)).first;
+    known = participant_of_.insert_or_assign(publication, dds::WriterParticipant(result_reader_.get(), publication)).first;
   return known->second;
 }
 
 void DdsDispatcher::ReadResults() {
   for (const dds::ResultBatchMsg& batch : dds::TakeResultBatches(result_reader_.get())) {
-    if (!admission_.AdmitBatch(batch, registry_, [&] { return WriterParticipant(batch.publication_handle); }))
+    if (!admission_.AdmitBatch(batch, registry_, [&] { return ResultWriterParticipant(batch.publication_handle); }))
       continue;
     for (const dds::ResultMsg& r : batch.results) admission_.Admit(r, batch.worker_id, registry_, schedule_);
   }
@@ -140,7 +177,7 @@ bool DdsDispatcher::ReaderMatched(const std::string& id, WorkerRegistry::Worker&
   for (dds_return_t i = 0; i < n && i < 16 && !w.matched; ++i) {
     dds_builtintopic_endpoint_t* endpoint = dds_get_matched_subscription_data(writer.get(), handles[i]);
     if (!endpoint) continue;
-    w.matched = GuidText(endpoint->participant_key) == w.participant;
+    w.matched = dds::GuidText(endpoint->participant_key) == w.participant;
     dds_builtintopic_free_endpoint(endpoint);
   }
   return w.matched;
@@ -183,6 +220,7 @@ std::vector<TaskResult> DdsDispatcher::EvaluateAll(const std::vector<EvaluationT
   while (!schedule_.all_done()) {
     if (interrupted_ && *interrupted_) throw Interrupted();
     ReadStatus();
+    ReadRunDefinition();
     ReadResults();
     if (schedule_.all_done()) break;
     CheckDeadlines();
@@ -193,12 +231,24 @@ std::vector<TaskResult> DdsDispatcher::EvaluateAll(const std::vector<EvaluationT
   return schedule_.Finish();
 }
 
+int DdsDispatcher::workers_alive() const {
+  int n = 0;
+  for (const auto& [id, w] : registry_.workers()) n += WorkerRegistry::Eligible(w) && w.matched;
+  return n;
+}
+
+std::uint64_t DdsDispatcher::samples_dropped() const {
+  return admission_.dropped() + registry_.impostor_statuses() + reasserts_;
+}
+
 nlohmann::json DdsDispatcher::Counters() const {
   nlohmann::json counters = {{"tasks_sent", tasks_sent_},
                              {"batches_sent", batches_sent_},
                              {"reassignments", schedule_.reassignments()},
                              {"ignored_workers", registry_.ignored_count()},
-                             {"quarantined_workers", registry_.quarantined().size()}};
+                             {"quarantined_workers", registry_.quarantined().size()},
+                             {"impostor_statuses", registry_.impostor_statuses()},
+                             {"run_definition_reasserts", reasserts_}};
   admission_.AddCounters(counters);
   return counters;
 }

@@ -11,6 +11,7 @@
 
 #include "dds/entity.h"
 #include "dds/messages.h"
+#include "util/log_limiter.h"
 #include "dispatch_schedule.h"
 #include "evaluator.h"
 #include "proto/training.pb.h"
@@ -46,22 +47,29 @@ class DdsDispatcher : public Evaluator {
   std::vector<TaskResult> EvaluateAll(const std::vector<EvaluationTask>& tasks) override;
   nlohmann::json Counters() const override;
   int workers_seen() const override { return static_cast<int>(seen_.size()); }
-  int workers_alive() const override { return registry_.eligible_count(); }
+  // Eligible workers whose task reader is matched: those tasks can reach.
+  int workers_alive() const override;
   std::vector<std::string> quarantined() const override { return registry_.quarantined(); }
   void Quarantine(const std::string& worker) override;
 
   const std::string& run_id() const { return run_id_; }
+  // The stray or hostile samples dropped so far (dds::Progress::samples_dropped).
+  std::uint64_t samples_dropped() const;
 
  private:
   using Clock = std::chrono::steady_clock;
 
   void PublishRunDefinition();
   void ReadStatus();
+  void Gone(const std::string& id, const WorkerRegistry::Change& change);
+  // Publishes the definition again when another participant disposed or replaced it (at most
+  // every 100 ms), so that late workers and tools see the run as it is.
+  void ReadRunDefinition();
   void ReadResults();
   // Puts the tasks a worker held back in the queue (it died, left or was quarantined).
   void RequeueAll(const std::set<std::uint64_t>& held, const char* why);
   // The GUID of the participant of the result writer behind `publication` (cached).
-  std::string WriterParticipant(dds_instance_handle_t publication);
+  std::string ResultWriterParticipant(dds_instance_handle_t publication);
   void CheckDeadlines();
   // The workers that may be sent tasks now: eligible, with a known participant, and their
   // task reader matched.
@@ -79,7 +87,8 @@ class DdsDispatcher : public Evaluator {
   std::string run_id_;
   std::uint64_t content_hash_ = 0;
   dds::Entity run_topic_, task_topic_, result_topic_, status_topic_;
-  dds::Entity run_writer_, result_reader_, status_reader_;
+  dds::Entity run_writer_, run_reader_, result_reader_, status_reader_;
+  std::string own_guid_;   // this participant's, to tell its own run definition samples
   dds::Entity waitset_, result_condition_, status_condition_;
 
   // The policies (plain classes); this class is their transport.
@@ -96,7 +105,12 @@ class DdsDispatcher : public Evaluator {
   const std::vector<EvaluationTask>* tasks_ = nullptr;
 
   // Dispatch counters (summary.json "dispatch"); the policies keep the rest.
-  std::uint64_t tasks_sent_ = 0, batches_sent_ = 0;
+  std::uint64_t tasks_sent_ = 0, batches_sent_ = 0, reasserts_ = 0;
+
+  // Timings that only move tasks or limit logging (never change a result).
+  Clock::time_point next_expiry_check_{}, next_reassert_{};
+  bool reassert_due_ = false;
+  LogLimiter drop_log_;
 };
 
 }  // namespace cgnp

@@ -42,6 +42,7 @@ void DdsTraining::Report(const dds::Progress& progress) {
   published.run_id = dispatcher_ ? dispatcher_->run_id() : "";
   published.name = name_;
   published.workers_alive = dispatcher_ ? dispatcher_->workers_alive() : 0;
+  published.samples_dropped = dispatcher_ ? dispatcher_->samples_dropped() : 0;
   try {
     dds::Write(progress_writer_.get(), published);
   } catch (const std::exception& e) {

@@ -46,6 +46,9 @@ class ResultAdmission {
 
   // Adds the counts of dropped and failed results to `counters` (summary.json "dispatch").
   void AddCounters(nlohmann::json& counters) const;
+  // The results dropped as stray or hostile: other runs, impostors, unknown tasks, malformed
+  // or unsolicited (duplicates and quarantined workers' results are not an attack).
+  std::uint64_t dropped() const { return foreign_run_ + impostor_ + unknown_task_ + malformed_ + unsolicited_; }
 
  private:
   Verdict Judge(const dds::ResultMsg& r, const std::string& worker, const DispatchSchedule& schedule) const;

@@ -11,10 +11,25 @@ std::string WorkerRegistry::Unusable(const dds::WorkerStatusMsg& s) const {
   return "build \"" + s.build_fingerprint + "\" differs from \"" + fingerprint_ + "\"";
 }
 
+void WorkerRegistry::Leave(Worker& w, Change& change) {
+  w.alive = false;
+  w.matched = false;   // its reader is gone with it; matched again when it is back
+  change.gone = true;
+  change.released = std::move(w.in_flight);
+  w.in_flight.clear();
+}
+
 WorkerRegistry::Change WorkerRegistry::Observe(const dds::WorkerStatusMsg& s,
-                                               const std::function<std::string()>& participant_of) {
+                                               const std::function<std::string()>& participant_of,
+                                               const WriterAlive& writer_alive) {
   Change change;
   Worker& w = workers_[s.worker_id];
+  if (!w.participant.empty() && s.publication_handle != w.status.publication_handle &&
+      writer_alive(w.status.publication_handle)) {
+    ++impostor_statuses_;   // another writer claims a live worker's id: a hijack, or a dispose flood
+    change.impostor = true;
+    return change;
+  }
   const bool was_alive = w.alive;
   w.alive = s.alive;
   // A sample without a fingerprint only says the instance changed state.
@@ -30,13 +45,19 @@ WorkerRegistry::Change WorkerRegistry::Observe(const dds::WorkerStatusMsg& s,
     if (!w.usable && ignored_.insert(s.worker_id).second) change.ignored = Unusable(s);
     change.joined = !was_alive && w.usable;
   }
-  if (was_alive && !w.alive) {
-    w.matched = false;   // its reader is gone with it; matched again when it is back
-    change.gone = true;
-    change.released = std::move(w.in_flight);
-    w.in_flight.clear();
-  }
+  if (was_alive && !w.alive) Leave(w, change);
   return change;
+}
+
+std::vector<std::pair<std::string, WorkerRegistry::Change>> WorkerRegistry::Expire(const WriterAlive& writer_alive) {
+  std::vector<std::pair<std::string, Change>> out;
+  for (auto& [id, w] : workers_) {
+    if (!w.alive || w.participant.empty() || writer_alive(w.status.publication_handle)) continue;
+    Change change;
+    Leave(w, change);
+    out.emplace_back(id, std::move(change));
+  }
+  return out;
 }
 
 bool WorkerRegistry::Quarantine(const std::string& id, std::set<std::uint64_t>& released) {

@@ -5,6 +5,7 @@
 #include <functional>
 #include <map>
 #include <set>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,11 @@ namespace cgnp {
 // - A worker is eligible for tasks when it is alive, usable and not quarantined.
 // - A worker that loses liveliness, or is quarantined, releases every task it holds: the
 //   caller gives those to others. Quarantine is for good (results are dropped from then on).
+// - A worker id is bound to the status writer that first advertised it (and so to that
+//   writer's participant) while that writer lives: a status or a dispose from any other
+//   writer is an impostor's and changes nothing (counted). Once the bound writer is gone
+//   (the worker stopped, or its participant's lease ran out), the id is free again, so a
+//   worker restarted under its id is accepted.
 // - `matched` (its task reader is matched by our task writer) is the transport's flag; it
 //   is reset here whenever the worker's participant changes or it goes, so that no task is
 //   written before the new reader is there.
@@ -41,6 +47,7 @@ class WorkerRegistry {
   // What one status changed.
   struct Change {
     bool joined = false;              // became alive and usable
+    bool impostor = false;            // from another writer than the live one bound to the id
     bool gone = false;                // lost liveliness
     std::string ignored;              // the reason, the first time it is found unusable
     std::set<std::uint64_t> released; // the tasks it held when it went
@@ -49,9 +56,17 @@ class WorkerRegistry {
   // `fingerprint` and `protocol_version`: what a usable worker must advertise.
   WorkerRegistry(std::string fingerprint, int protocol_version);
 
+  // Whether the writer behind a publication handle is still there (matched).
+  using WriterAlive = std::function<bool(dds_instance_handle_t)>;
+
   // Applies one status sample. `participant_of` returns the GUID of the participant that
   // wrote it; it is called only for a first status or one from a new writer.
-  Change Observe(const dds::WorkerStatusMsg& status, const std::function<std::string()>& participant_of);
+  Change Observe(const dds::WorkerStatusMsg& status, const std::function<std::string()>& participant_of,
+                 const WriterAlive& writer_alive);
+
+  // The alive workers whose bound writer is gone without a word (its lease ran out while
+  // another writer kept the status instance registered): each goes as if it had said so.
+  std::vector<std::pair<std::string, Change>> Expire(const WriterAlive& writer_alive);
 
   // Quarantines `id` (known or not) and returns the tasks it held; false when it already was.
   bool Quarantine(const std::string& id, std::set<std::uint64_t>& released);
@@ -70,15 +85,19 @@ class WorkerRegistry {
   // Workers quarantined, in the order they were caught.
   const std::vector<std::string>& quarantined() const { return quarantined_; }
   size_t ignored_count() const { return ignored_.size(); }
+  std::uint64_t impostor_statuses() const { return impostor_statuses_; }
 
  private:
   std::string Unusable(const dds::WorkerStatusMsg& s) const;
+  // Marks `w` gone and hands back what it held.
+  static void Leave(Worker& w, Change& change);
 
   std::string fingerprint_;
   int protocol_version_;
   std::map<std::string, Worker> workers_;
   std::set<std::string> ignored_;
   std::vector<std::string> quarantined_;
+  std::uint64_t impostor_statuses_ = 0;
 };
 
 }  // namespace cgnp

@@ -64,7 +64,8 @@ cgnp_Progress ToIdl(const Progress& m) {
                        .workers_alive = m.workers_alive,
                        .elapsed_s = m.elapsed_s,
                        .eta_s = m.eta_s,
-                       .message = Str(m.message)};
+                       .message = Str(m.message),
+                       .samples_dropped = m.samples_dropped};
 }
 
 IdlTaskBatch::IdlTaskBatch(const TaskBatchMsg& msg) : tasks_(msg.tasks.size()) {
@@ -98,6 +99,7 @@ RunDefinitionMsg FromIdl(const cgnp_RunDefinition& s, const dds_sample_info_t& i
   RunDefinitionMsg m;
   m.run_id = Text(s.run_id);
   m.alive = Alive(info);
+  m.publication_handle = info.publication_handle;
   if (info.valid_data) {
     m.content_hash = s.content_hash;
     m.build_fingerprint = Text(s.build_fingerprint);
@@ -107,8 +109,8 @@ RunDefinitionMsg FromIdl(const cgnp_RunDefinition& s, const dds_sample_info_t& i
   return m;
 }
 
-TaskBatchMsg FromIdl(const cgnp_TaskBatch& s, const dds_sample_info_t& /*info*/) {
-  TaskBatchMsg m{Text(s.worker_id), Text(s.run_id), s.content_hash, {}};
+TaskBatchMsg FromIdl(const cgnp_TaskBatch& s, const dds_sample_info_t& info) {
+  TaskBatchMsg m{Text(s.worker_id), Text(s.run_id), s.content_hash, {}, info.publication_handle};
   for (uint32_t i = 0; i < s.tasks._length; ++i) {
     const cgnp_Task& t = s.tasks._buffer[i];
     m.tasks.push_back(TaskMsg{t.task_id, Vector(t.genome._buffer, t.genome._length)});
@@ -150,6 +152,7 @@ Progress FromIdl(const cgnp_Progress& s, const dds_sample_info_t& info) {
   Progress m;
   m.run_id = Text(s.run_id);
   m.alive = Alive(info);
+  m.publication_handle = info.publication_handle;
   if (info.valid_data) {
     m.name = Text(s.name);
     m.phase = Text(s.phase);
@@ -163,6 +166,7 @@ Progress FromIdl(const cgnp_Progress& s, const dds_sample_info_t& info) {
     m.elapsed_s = s.elapsed_s;
     m.eta_s = s.eta_s;
     m.message = Text(s.message);
+    m.samples_dropped = s.samples_dropped;
   }
   return m;
 }

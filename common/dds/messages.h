@@ -25,6 +25,7 @@ struct RunDefinitionMsg {
   int protocol_version = 0;
   std::string definition = {};   // pb::RunDefinition, binary
   bool alive = true;
+  dds_instance_handle_t publication_handle = 0;   // of the writer that sent it (sample info)
 
   bool operator==(const RunDefinitionMsg&) const = default;
 };
@@ -41,6 +42,7 @@ struct TaskBatchMsg {
   std::string run_id = {};
   std::uint64_t content_hash = 0;
   std::vector<TaskMsg> tasks = {};
+  dds_instance_handle_t publication_handle = 0;   // of the writer that sent it (sample info)
 
   bool operator==(const TaskBatchMsg&) const = default;
 };

@@ -25,6 +25,12 @@ struct Progress {
   double elapsed_s = 0;
   double eta_s = -1;            // -1: unknown
   std::string message = {};
+  // Samples the dispatcher dropped so far: results of other runs, unknown tasks, impostors,
+  // unsolicited or malformed results, impostor statuses, definitions re-asserted. Set by the
+  // DDS publisher, so that `monitor` shows an attack while it goes on.
+  std::uint64_t samples_dropped = 0;
+  // Read off the topic only (never sent): the writer of the sample, to tell who wrote a record.
+  std::uint64_t publication_handle = 0;
   // Read off the topic only (never sent): false once the run's writer disposed it or is
   // gone; the record then carries only its run_id.
   bool alive = true;

@@ -82,6 +82,12 @@ Entity CreateReader(dds_entity_t participant, dds_entity_t topic, TopicKind kind
   return Entity(Check(dds_create_reader(participant, topic, qos.get(), nullptr), "creating a reader"));
 }
 
+Entity CreateDeepReader(dds_entity_t participant, dds_entity_t topic, TopicKind kind, int depth) {
+  const Qos qos = QosFor(kind);
+  dds_qset_history(qos.get(), DDS_HISTORY_KEEP_LAST, depth);
+  return Entity(Check(dds_create_reader(participant, topic, qos.get(), nullptr), "creating a reader"));
+}
+
 Entity CreateWriter(dds_entity_t participant, dds_entity_t topic, TopicKind kind, const std::string& partition) {
   const Qos qos = QosFor(kind);
   if (!partition.empty()) dds_qset_partition1(qos.get(), partition.c_str());

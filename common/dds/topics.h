@@ -21,6 +21,10 @@ Entity CreateParticipant(int domain);
 Entity CreateTopic(dds_entity_t participant, TopicKind kind);
 Entity CreateReader(dds_entity_t participant, dds_entity_t topic, TopicKind kind, const std::string& partition = "");
 Entity CreateWriter(dds_entity_t participant, dds_entity_t topic, TopicKind kind, const std::string& partition = "");
+// A reader of a state topic that keeps the last `depth` samples of each instance rather than
+// one: several writers may write one key (a record forged under a real run's id), and each
+// one's sample must survive until it is taken.
+Entity CreateDeepReader(dds_entity_t participant, dds_entity_t topic, TopicKind kind, int depth);
 
 // The partition of worker `worker_id`'s tasks: the coordinator writes each worker's tasks
 // there, so that a batch travels to its worker only, not to every worker on the domain.

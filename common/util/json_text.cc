@@ -6,6 +6,10 @@
 namespace cgnp {
 namespace {
 
+// Bytes that are not UTF-8 (a string off the wire may hold anything) become U+FFFD rather
+// than an exception: inputs are checked when read, so valid text is written as it is.
+std::string Dump(const nlohmann::json& v) { return v.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace); }
+
 void Write(const nlohmann::json& v, int indent, int depth, std::string& out) {
   const std::string pad(static_cast<size_t>(indent * (depth + 1)), ' ');
   const std::string close_pad(static_cast<size_t>(indent * depth), ' ');
@@ -21,7 +25,7 @@ void Write(const nlohmann::json& v, int indent, int depth, std::string& out) {
       if (!first) out += ",\n";
       first = false;
       out += pad;
-      if (object) out += nlohmann::json(it.key()).dump() + ": ";
+      if (object) out += Dump(nlohmann::json(it.key())) + ": ";
       Write(*it, indent, depth + 1, out);
     }
     out += "\n" + close_pad + (object ? "}" : "]");
@@ -38,7 +42,7 @@ void Write(const nlohmann::json& v, int indent, int depth, std::string& out) {
     out += buffer;
     return;
   }
-  out += v.dump();
+  out += Dump(v);
 }
 
 }  // namespace

@@ -20,12 +20,12 @@ dds_sample_info_t Info(bool valid_data = true, dds_instance_state_t state = DDS_
 }
 
 TEST(MessageConversionTest, RunDefinitionRoundTrips) {
-  RunDefinitionMsg m{"run-1", 0xfedcba9876543210ull, "build x", 7, std::string("bin\0ary", 7), true};
+  RunDefinitionMsg m{"run-1", 0xfedcba9876543210ull, "build x", 7, std::string("bin\0ary", 7), true, 42};
   EXPECT_EQ(FromIdl(ToIdl(m), Info()), m);
 }
 
 TEST(MessageConversionTest, TaskBatchRoundTripsWithEveryGenomeBitForBit) {
-  TaskBatchMsg m{"worker:1", "run-1", 99, {{1, {0.1, -0.0, 1e308}}, {2, {}}, {3, {5e-324}}}};
+  TaskBatchMsg m{"worker:1", "run-1", 99, {{1, {0.1, -0.0, 1e308}}, {2, {}}, {3, {5e-324}}}, 42};
   const IdlTaskBatch idl(m);
   const TaskBatchMsg back = FromIdl(idl.sample(), Info());
   EXPECT_EQ(back, m);
@@ -60,7 +60,9 @@ TEST(MessageConversionTest, ProgressRoundTrips) {
                    .workers_alive = 8,
                    .elapsed_s = 12.5,
                    .eta_s = -1,
-                   .message = "ok"};
+                   .message = "ok",
+                   .samples_dropped = 5,
+                   .publication_handle = 42};
   EXPECT_EQ(FromIdl(ToIdl(m), Info()), m);
 }
 
@@ -71,7 +73,7 @@ TEST(MessageConversionTest, AKeyOnlySampleGivesTheKeyAndLivelinessOnly) {
 
   RunDefinitionMsg run{"run-1", 5, "build", 2, "def", true};
   const RunDefinitionMsg ended = FromIdl(ToIdl(run), Info(false, DDS_IST_NOT_ALIVE_NO_WRITERS));
-  EXPECT_EQ(ended, (RunDefinitionMsg{.run_id = "run-1", .alive = false}));
+  EXPECT_EQ(ended, (RunDefinitionMsg{.run_id = "run-1", .alive = false, .publication_handle = 42}));
 
   cgnp_Progress bare{};   // a key-only sample may come without any string
   const Progress p = FromIdl(bare, Info(false, DDS_IST_NOT_ALIVE_DISPOSED));

@@ -37,7 +37,7 @@ WorkerRegistry Workers(const std::vector<std::string>& ids, int threads = 2, int
     s.capacity = capacity;
     s.build_fingerprint = "b";
     s.protocol_version = 1;
-    registry.Observe(s, [&] { return "participant of " + id; });
+    registry.Observe(s, [&] { return "participant of " + id; }, [](dds_instance_handle_t) { return true; });
   }
   return registry;
 }

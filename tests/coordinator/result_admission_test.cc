@@ -23,7 +23,7 @@ class ResultAdmissionTest : public testing::Test {
       s.capacity = 8;
       s.build_fingerprint = "b";
       s.protocol_version = 1;
-      registry_.Observe(s, [id] { return std::string("participant ") + id; });
+      registry_.Observe(s, [id] { return std::string("participant ") + id; }, [](dds_instance_handle_t) { return true; });
     }
     for (std::uint64_t id : {11, 12, 13}) tasks_.push_back({id, {1.0, 2.0}});
     schedule_.Begin(tasks_);

@@ -1,8 +1,8 @@
 // A rogue participant on the run's domain sends malformed samples while a run goes on: a
 // result for a task never issued, a result with a fitness that is not a number, results for
 // a run that does not exist, results claiming to come from the honest worker, and tasks of
-// the run with a genome of the wrong length. They are rejected and counted, and the run
-// ends exactly as in-process.
+// the run with a genome of the wrong length (which the worker drops: the run is not the
+// rogue's). They are rejected and counted, and the run ends exactly as in-process.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -57,10 +57,12 @@ TEST(MalformedSamplesTest, AreRejectedAndCountedWhileTheRunFinishesCorrectly) {
 
   ASSERT_EQ(coordinator.Wait(seconds(120)), 0) << ReadText(dir / "coordinator.log");
   const nlohmann::json dispatch = nlohmann::json::parse(ReadText(dir / "out/summary.json"))["dispatch"];
-  EXPECT_GE(dispatch["unknown_task_results"], 2);   // the never-issued one, and the worker's answer to the rogue task
+  EXPECT_GE(dispatch["unknown_task_results"], 1);   // the never-issued one
   EXPECT_GE(dispatch["foreign_run_results"], 1);
   EXPECT_GE(dispatch["malformed_results"], 1);
   EXPECT_GE(dispatch["impostor_results"], 1);   // claims to be "honest", from another participant
+  // The rogue's task batch is not the run publisher's: the worker drops it unanswered.
+  EXPECT_TRUE(FileContains(dir / "worker.log", "is another participant's")) << ReadText(dir / "worker.log");
 
   Process reference({CoordinatorBinary(), "train", "--config", config, "--out", dir / "ref", "--in-process"},
                     dir / "ref.log");

@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "test_run.h"
+#include "util/hash.h"
 
 namespace cgnp {
 namespace {
@@ -13,6 +16,21 @@ using Change = RunRegistry::Change;
 using Lookup = RunRegistry::Lookup;
 
 RunRegistry Registry() { return RunRegistry(kBuildFingerprint, cgnp_PROTOCOL_VERSION); }
+
+// `msg` with another evaluation seed, hashed again as anyone can.
+dds::RunDefinitionMsg Reseeded(dds::RunDefinitionMsg msg, std::uint64_t seed) {
+  pb::RunDefinition definition;
+  definition.ParseFromString(msg.definition);
+  definition.set_evaluation_seed(seed);
+  msg.definition = definition.SerializeAsString();
+  msg.content_hash = Fnv1a64(msg.definition);
+  return msg;
+}
+
+// A writer-liveness answer: the writers in `alive` are there.
+RunRegistry::WriterAlive Alive(std::set<dds_instance_handle_t> alive) {
+  return [alive](dds_instance_handle_t h) { return alive.count(h) > 0; };
+}
 
 TEST(RunRegistryTest, ARunIsLearnedOnceAndServedUnderItsHashOnly) {
   RunRegistry runs = Registry();
@@ -63,6 +81,7 @@ TEST(RunRegistryTest, BadDefinitionsAreRejected) {
   RunRegistry runs = Registry();
   dds::RunDefinitionMsg garbage = testing_run::DefinitionMsg("r1");
   garbage.definition = "\xff\xff\xff";
+  garbage.content_hash = Fnv1a64(garbage.definition);
   EXPECT_NE(runs.Apply(garbage).text.find(": the definition does not parse"), std::string::npos);
 
   dds::RunDefinitionMsg misnamed = testing_run::DefinitionMsg("r2");
@@ -74,11 +93,11 @@ TEST(RunRegistryTest, BadDefinitionsAreRejected) {
   ASSERT_TRUE(definition.ParseFromString(length.definition));
   definition.set_genome_length(3);
   length.definition = definition.SerializeAsString();
-  length.content_hash = 9;
+  length.content_hash = Fnv1a64(length.definition);
   const Change wrong_length = runs.Apply(length);
   EXPECT_EQ(wrong_length.kind, Change::kRejected);
   EXPECT_NE(wrong_length.text.find("genome_length 3, but the network has"), std::string::npos) << wrong_length.text;
-  EXPECT_EQ(runs.Find("r4", 9).kind, Lookup::kRejected);
+  EXPECT_EQ(runs.Find("r4", length.content_hash).kind, Lookup::kRejected);
 }
 
 TEST(RunRegistryTest, ANewDefinitionReplacesTheOld) {
@@ -88,11 +107,55 @@ TEST(RunRegistryTest, ANewDefinitionReplacesTheOld) {
   runs.Apply(bad);
   const dds::RunDefinitionMsg good = testing_run::DefinitionMsg("r1");
   EXPECT_EQ(runs.Apply(good).kind, Change::kNone) << "same hash as the rejected one: nothing new";
-  dds::RunDefinitionMsg fixed = good;
-  fixed.content_hash += 1;
+  dds::RunDefinitionMsg fixed = Reseeded(good, 2);
   EXPECT_EQ(runs.Apply(fixed).kind, Change::kLearned);
   EXPECT_EQ(runs.Find("r1", fixed.content_hash).kind, Lookup::kReady);
   EXPECT_EQ(runs.Find("r1", good.content_hash).kind, Lookup::kUnknown);
+}
+
+TEST(RunRegistryTest, ADefinitionWhoseBytesDoNotHashToItsHashIsDroppedAndCounted) {
+  RunRegistry runs = Registry();
+  dds::RunDefinitionMsg tampered = Reseeded(testing_run::DefinitionMsg("r1"), 7);
+  tampered.content_hash = testing_run::DefinitionMsg("r1").content_hash;   // the real run's hash, other bytes
+  const Change change = runs.Apply(tampered);
+  EXPECT_EQ(change.kind, Change::kMismatch);
+  EXPECT_NE(change.text.find("its bytes hash to " + Hex64(Fnv1a64(tampered.definition))), std::string::npos);
+  EXPECT_EQ(runs.mismatched_definitions(), 1u);
+  EXPECT_EQ(runs.Find("r1", tampered.content_hash).kind, Lookup::kUnknown) << "never learned";
+}
+
+TEST(RunRegistryTest, ARunIsBoundToItsFirstPublisherWhileItsWriterLives) {
+  RunRegistry runs = Registry();
+  dds::RunDefinitionMsg real = testing_run::DefinitionMsg("r1");
+  real.publication_handle = 1;
+  ASSERT_EQ(runs.Apply(real, "coordinator", Alive({1, 2})).kind, Change::kLearned);
+
+  dds::RunDefinitionMsg forged = Reseeded(real, 7);   // a valid hash: anyone can compute it
+  forged.publication_handle = 2;
+  EXPECT_EQ(runs.Apply(forged, "rogue", Alive({1, 2})).kind, Change::kForeign);
+  const dds::RunDefinitionMsg dispose{.run_id = "r1", .alive = false, .publication_handle = 2};
+  EXPECT_EQ(runs.Apply(dispose, "rogue", Alive({1, 2})).kind, Change::kForeign);
+  EXPECT_EQ(runs.foreign_definitions(), 2u);
+  EXPECT_EQ(runs.Find("r1", real.content_hash, "coordinator").kind, Lookup::kReady) << "unchanged";
+  EXPECT_EQ(runs.Find("r1", real.content_hash, "rogue").kind, Lookup::kForeign) << "its tasks are not served";
+  EXPECT_EQ(runs.Find("r1", forged.content_hash, "rogue").kind, Lookup::kForeign);
+
+  // Once the publisher's writer is gone, the run is forgotten and its id free again.
+  const auto gone = runs.ForgetGone(Alive({2}));
+  ASSERT_EQ(gone.size(), 1u);
+  EXPECT_EQ(gone[0].first, "r1");
+  EXPECT_EQ(runs.Apply(forged, "rogue", Alive({2})).kind, Change::kLearned);
+}
+
+TEST(RunRegistryTest, OnlyThePublishersDisposeForgetsTheRun) {
+  RunRegistry runs = Registry();
+  dds::RunDefinitionMsg real = testing_run::DefinitionMsg("r1");
+  real.publication_handle = 1;
+  runs.Apply(real, "coordinator", Alive({1}));
+  const dds::RunDefinitionMsg own_dispose{.run_id = "r1", .alive = false, .publication_handle = 1};
+  const Change change = runs.Apply(own_dispose, "", Alive({1}));
+  EXPECT_EQ(change.kind, Change::kForgotten);
+  EXPECT_NE(change.forgotten, nullptr) << "its queued tasks are dropped";
 }
 
 }  // namespace

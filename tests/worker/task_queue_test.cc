@@ -39,8 +39,8 @@ TEST(TaskQueueTest, DroppingARunOrEverythingCountsWhatWasDropped) {
   TaskQueue queue;
   for (std::uint64_t id : {1, 2}) queue.Push("a", {id, {}, nullptr});
   queue.Push("b", {3, {}, nullptr});
-  EXPECT_EQ(queue.DropRun("a"), 2);
-  EXPECT_EQ(queue.DropRun("a"), 0);
+  EXPECT_EQ(queue.DropRun("a", nullptr), 2);
+  EXPECT_EQ(queue.DropRun("a", nullptr), 0);
   EXPECT_EQ(queue.size(), 1);
   EXPECT_EQ(queue.Clear(), 1);
   EXPECT_TRUE(queue.empty());

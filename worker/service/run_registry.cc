@@ -11,7 +11,7 @@ RunRegistry::RunRegistry(std::string fingerprint, int protocol_version)
     : fingerprint_(std::move(fingerprint)), protocol_version_(protocol_version) {}
 
 RunRegistry::Entry RunRegistry::Build(const dds::RunDefinitionMsg& msg, const std::string& what, std::string* learned) {
-  Entry entry{msg.content_hash, nullptr, ""};
+  Entry entry{msg.content_hash, nullptr, "", "", 0};
   pb::RunDefinition definition;
   if (!definition.ParseFromString(msg.definition)) {
     entry.error = what + ": the definition does not parse";
@@ -37,30 +37,88 @@ RunRegistry::Entry RunRegistry::Build(const dds::RunDefinitionMsg& msg, const st
   return entry;
 }
 
-RunRegistry::Change RunRegistry::Apply(const dds::RunDefinitionMsg& msg) {
-  if (!msg.alive) return runs_.erase(msg.run_id) ? Change{Change::kForgotten, ""} : Change{};
-  if (msg.definition.empty() && msg.build_fingerprint.empty()) return {};   // a state change without data
-  if (const auto it = runs_.find(msg.run_id); it != runs_.end() && it->second.content_hash == msg.content_hash)
-    return {};   // the same definition again
-  const std::string what = "run " + msg.run_id + " (definition " + Hex64(msg.content_hash) + ")";
-  Entry entry{msg.content_hash, nullptr, ""};
-  std::string learned;
+namespace {
+
+bool Alive(const RunRegistry::WriterAlive& writer_alive, dds_instance_handle_t writer) {
+  return !writer_alive || writer_alive(writer);
+}
+
+}  // namespace
+
+RunRegistry::Entry RunRegistry::Judge(const dds::RunDefinitionMsg& msg, const std::string& what,
+                                      std::string* learned) const {
+  Entry entry{msg.content_hash, nullptr, "", "", 0};
   if (msg.build_fingerprint != fingerprint_) {
     entry.error = what + " needs build '" + msg.build_fingerprint + "'; this worker is '" + fingerprint_ + "'";
   } else if (msg.protocol_version != protocol_version_) {
     entry.error = what + " needs protocol " + std::to_string(msg.protocol_version) + "; this worker speaks " +
                   std::to_string(protocol_version_);
   } else {
-    entry = Build(msg, what, &learned);
+    entry = Build(msg, what, learned);
   }
-  Change change = entry.error.empty() ? Change{Change::kLearned, learned} : Change{Change::kRejected, entry.error};
+  return entry;
+}
+
+// A dispose, or the run's last writer gone: only the publisher's own, or after it went.
+RunRegistry::Change RunRegistry::Withdraw(const dds::RunDefinitionMsg& msg, const WriterAlive& writer_alive) {
+  const auto it = runs_.find(msg.run_id);
+  if (it == runs_.end()) return {};
+  if (it->second.writer != msg.publication_handle && Alive(writer_alive, it->second.writer)) {
+    ++foreign_;
+    return {Change::kForeign, "run " + msg.run_id + ": a dispose from another participant than its publisher", nullptr};
+  }
+  Change change{Change::kForgotten, "", it->second.evaluator};
+  runs_.erase(it);
+  return change;
+}
+
+RunRegistry::Change RunRegistry::Apply(const dds::RunDefinitionMsg& msg, const std::string& publisher,
+                                       const WriterAlive& writer_alive) {
+  if (!msg.alive) return Withdraw(msg, writer_alive);
+  if (msg.definition.empty() && msg.build_fingerprint.empty()) return {};   // a state change without data
+  const std::string what = "run " + msg.run_id + " (definition " + Hex64(msg.content_hash) + ")";
+  if (const std::uint64_t actual = Fnv1a64(msg.definition); actual != msg.content_hash) {
+    ++mismatched_;
+    return {Change::kMismatch, what + ": its bytes hash to " + Hex64(actual) + "; dropped", nullptr};
+  }
+  const auto it = runs_.find(msg.run_id);
+  if (it != runs_.end() && it->second.publisher != publisher && Alive(writer_alive, it->second.writer)) {
+    ++foreign_;
+    return {Change::kForeign, what + ": published by another participant than the run's; dropped", nullptr};
+  }
+  if (it != runs_.end() && it->second.publisher == publisher && it->second.content_hash == msg.content_hash) {
+    it->second.writer = msg.publication_handle;
+    return {};   // the same definition again
+  }
+  std::string learned;
+  Entry entry = Judge(msg, what, &learned);
+  entry.publisher = publisher;
+  entry.writer = msg.publication_handle;
+  Change change = entry.error.empty() ? Change{Change::kLearned, learned, nullptr}
+                                      : Change{Change::kRejected, entry.error, nullptr};
   runs_[msg.run_id] = std::move(entry);
   return change;
 }
 
-RunRegistry::Lookup RunRegistry::Find(const std::string& run_id, std::uint64_t content_hash) const {
+std::vector<std::pair<std::string, RunRegistry::Change>> RunRegistry::ForgetGone(const WriterAlive& writer_alive) {
+  std::vector<std::pair<std::string, Change>> out;
+  for (auto it = runs_.begin(); it != runs_.end();) {
+    if (Alive(writer_alive, it->second.writer)) {
+      ++it;
+      continue;
+    }
+    out.emplace_back(it->first, Change{Change::kForgotten, "", it->second.evaluator});
+    it = runs_.erase(it);
+  }
+  return out;
+}
+
+RunRegistry::Lookup RunRegistry::Find(const std::string& run_id, std::uint64_t content_hash,
+                                      const std::string& sender) const {
   const auto it = runs_.find(run_id);
   if (it == runs_.end()) return {Lookup::kUnknown, nullptr, "unknown run " + run_id};
+  if (it->second.publisher != sender)
+    return {Lookup::kForeign, nullptr, "run " + run_id + " is another participant's"};
   if (it->second.content_hash != content_hash)
     return {Lookup::kUnknown, nullptr, "run definition " + Hex64(content_hash) + " not known"};
   if (!it->second.evaluator) return {Lookup::kRejected, nullptr, it->second.error};

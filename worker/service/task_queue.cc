@@ -1,5 +1,7 @@
 #include "service/task_queue.h"
 
+#include <algorithm>
+
 namespace cgnp {
 
 void TaskQueue::Push(const std::string& run_id, Job job) {
@@ -18,12 +20,15 @@ std::pair<std::string, TaskQueue::Job> TaskQueue::Pop() {
   return out;
 }
 
-int TaskQueue::DropRun(const std::string& run_id) {
+int TaskQueue::DropRun(const std::string& run_id, const RunEvaluator* evaluator) {
   const auto it = queues_.find(run_id);
   if (it == queues_.end()) return 0;
-  const int dropped = static_cast<int>(it->second.size());
+  std::deque<Job>& jobs = it->second;
+  const auto kept = std::remove_if(jobs.begin(), jobs.end(), [&](const Job& j) { return j.evaluator.get() == evaluator; });
+  const int dropped = static_cast<int>(jobs.end() - kept);
+  jobs.erase(kept, jobs.end());
   size_ -= dropped;
-  queues_.erase(it);
+  if (jobs.empty()) queues_.erase(it);
   return dropped;
 }
 

@@ -27,8 +27,9 @@ class TaskQueue {
   void Push(const std::string& run_id, Job job);
   // The next job and its run. Requires !empty().
   std::pair<std::string, Job> Pop();
-  // Drops the jobs of `run_id` (its run ended); returns how many.
-  int DropRun(const std::string& run_id);
+  // Drops the jobs of `run_id` that use `evaluator` (its run ended; a run of the same id
+  // published anew keeps its own); returns how many.
+  int DropRun(const std::string& run_id, const RunEvaluator* evaluator);
   // Drops every job; returns how many.
   int Clear();
 

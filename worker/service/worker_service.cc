@@ -16,6 +16,7 @@
 #include "cgnp.h"
 #include "dds/dds_config.h"
 #include "dds/topics.h"
+#include "dds/writer_identity.h"
 #include "service/task_queue.h"
 #include "util/build_info.h"
 #include "util/input_error.h"
@@ -31,6 +32,11 @@ namespace {
 constexpr auto kDefinitionWait = 5s;
 // How long running evaluations may finish once the service stops.
 constexpr auto kStopGrace = 1s;
+// How often runs whose publisher went without a dispose are looked for.
+constexpr auto kGoneCheck = 500ms;
+// Tasks waiting for their run's definition, in capacities: beyond it, batches are dropped
+// unanswered (the coordinator's deadline moves them), so no sender can fill the memory.
+constexpr int kPendingCapacities = 4;
 
 std::string HostName() {
   char buffer[HOST_NAME_MAX + 1] = {0};
@@ -152,7 +158,9 @@ WorkerService::WorkerService(WorkerOptions options, std::shared_ptr<spdlog::logg
   // The filter must be in place before the reader exists; options_ outlives the topic.
   dds::Check(dds_set_topic_filter_and_arg(task_topic_.get(), ForThisWorker, &options_.worker_id),
              "setting the task filter");
-  definition_reader_ = dds::CreateReader(p, definition_topic_.get(), TopicKind::kRunDefinition);
+  // Deep, so that another writer's samples of a run cannot displace its publisher's before
+  // they are taken (RunRegistry then drops them).
+  definition_reader_ = dds::CreateDeepReader(p, definition_topic_.get(), TopicKind::kRunDefinition, 16);
   task_reader_ = dds::CreateReader(p, task_topic_.get(), TopicKind::kTasks, dds::TaskPartition(options_.worker_id));
   result_writer_ = dds::CreateWriter(p, result_topic_.get(), TopicKind::kResults);
   status_writer_ = dds::CreateWriter(p, status_topic_.get(), TopicKind::kWorkerStatus);
@@ -218,25 +226,61 @@ void WorkerService::Run() {
   Shutdown();
 }
 
+void WorkerService::LogDrop(const std::string& kind, const std::string& text, Clock::time_point now) {
+  if (drop_log_.Allow(kind, now)) log_->warn("{}{}", text, drop_log_.Suppressed(kind));
+}
+
 void WorkerService::HandleRunDefinitions() {
+  const auto alive = [&](dds_instance_handle_t h) { return dds::WriterMatched(definition_reader_.get(), h); };
+  const Clock::time_point now = Clock::now();
   for (const dds::RunDefinitionMsg& msg : dds::TakeRunDefinitions(definition_reader_.get())) {
-    const RunRegistry::Change change = runs_.Apply(msg);
+    const std::string publisher = dds::WriterParticipant(definition_reader_.get(), msg.publication_handle);
+    if (msg.alive && publisher.empty()) continue;   // its writer is gone already: nobody to serve
+    const RunRegistry::Change change = runs_.Apply(msg, publisher, alive);
     switch (change.kind) {
       case RunRegistry::Change::kNone: break;
       case RunRegistry::Change::kLearned: log_->info("learned {}", change.text); break;
-      case RunRegistry::Change::kRejected: log_->warn("ignoring {}", change.text); break;
-      case RunRegistry::Change::kForgotten: {
-        int dropped = 0;
-        {
-          std::lock_guard lock(shared_->mutex);
-          dropped = shared_->queue.DropRun(msg.run_id);
-        }
-        log_->info("run {} ended (its definition was disposed or its coordinator left); {} queued tasks dropped",
-                   msg.run_id, dropped);
-        break;
-      }
+      case RunRegistry::Change::kRejected: LogDrop("rejected", "ignoring " + change.text, now); break;
+      case RunRegistry::Change::kMismatch: LogDrop("mismatch", change.text, now); break;
+      case RunRegistry::Change::kForeign: LogDrop("foreign definition", change.text, now); break;
+      case RunRegistry::Change::kForgotten: Forget(msg.run_id, change); break;
     }
   }
+  ForgetGoneRuns(now);
+}
+
+void WorkerService::Forget(const std::string& run_id, const RunRegistry::Change& change) {
+  int dropped = 0;
+  {
+    std::lock_guard lock(shared_->mutex);
+    dropped = shared_->queue.DropRun(run_id, change.forgotten.get());
+  }
+  log_->info("run {} ended (its definition was disposed or its coordinator left); {} queued tasks dropped", run_id,
+             dropped);
+}
+
+void WorkerService::ForgetGoneRuns(Clock::time_point now) {
+  if (now < next_gone_check_) return;
+  next_gone_check_ = now + kGoneCheck;
+  const auto alive = [&](dds_instance_handle_t h) { return dds::WriterMatched(definition_reader_.get(), h); };
+  for (const auto& [run_id, change] : runs_.ForgetGone(alive)) Forget(run_id, change);
+}
+
+std::string WorkerService::TaskSender(dds_instance_handle_t publication) {
+  auto known = task_senders_.find(publication);
+  if (known == task_senders_.end() || known->second.empty())
+    known = task_senders_.insert_or_assign(publication, dds::WriterParticipant(task_reader_.get(), publication)).first;
+  return known->second;
+}
+
+bool WorkerService::Acceptable(const dds::TaskBatchMsg& batch, Clock::time_point now) {
+  const int n = static_cast<int>(batch.tasks.size());
+  if (n <= capacity() && pending_tasks_ + n <= kPendingCapacities * capacity()) return true;
+  excess_tasks_ += batch.tasks.size();
+  LogDrop("excess", "dropped a batch of " + std::to_string(n) + " tasks of run " + batch.run_id +
+                        ": beyond the capacity " + std::to_string(capacity()) + " (" + std::to_string(excess_tasks_) +
+                        " tasks so dropped)", now);
+  return false;
 }
 
 void WorkerService::HandleTasks() {
@@ -244,17 +288,19 @@ void WorkerService::HandleTasks() {
   for (dds::TaskBatchMsg& batch : dds::TakeTaskBatches(task_reader_.get())) {
     if (batch.worker_id != options_.worker_id) continue;   // the filter keeps these out already
     for (const dds::TaskMsg& task : batch.tasks) evaluator_->Received(++tasks_received_, task.task_id);
-    if (batch.tasks.empty()) continue;
-    if (!Dispatch(batch, false)) {
+    if (batch.tasks.empty() || !Acceptable(batch, now)) continue;
+    std::string sender = TaskSender(batch.publication_handle);
+    if (!Dispatch(batch, sender, false)) {
       pending_tasks_ += static_cast<int>(batch.tasks.size());
-      pending_.push_back(Pending{std::move(batch), now + kDefinitionWait});
+      pending_.push_back(Pending{std::move(batch), std::move(sender), now + kDefinitionWait});
     }
   }
 }
 
 void WorkerService::ResolvePending(Clock::time_point now) {
   for (auto it = pending_.begin(); it != pending_.end();) {
-    if (Dispatch(it->batch, now >= it->deadline)) {
+    if (it->sender.empty()) it->sender = TaskSender(it->batch.publication_handle);
+    if (Dispatch(it->batch, it->sender, now >= it->deadline)) {
       pending_tasks_ -= static_cast<int>(it->batch.tasks.size());
       it = pending_.erase(it);
     } else {
@@ -263,11 +309,19 @@ void WorkerService::ResolvePending(Clock::time_point now) {
   }
 }
 
-bool WorkerService::Dispatch(const dds::TaskBatchMsg& batch, bool waited_enough) {
-  const RunRegistry::Lookup run = runs_.Find(batch.run_id, batch.content_hash);
+bool WorkerService::Dispatch(const dds::TaskBatchMsg& batch, const std::string& sender, bool waited_enough) {
+  const RunRegistry::Lookup run = runs_.Find(batch.run_id, batch.content_hash, sender);
+  if (run.kind == RunRegistry::Lookup::kForeign) {
+    // Answering would make the run's coordinator count an error of this worker's.
+    foreign_tasks_ += batch.tasks.size();
+    LogDrop("foreign tasks", "dropped " + std::to_string(batch.tasks.size()) + " tasks: " + run.error +
+                                 " (" + std::to_string(foreign_tasks_) + " tasks so dropped)", Clock::now());
+    return true;
+  }
   if (run.kind == RunRegistry::Lookup::kUnknown) {
     if (!waited_enough) return false;
-    log_->warn("{} tasks of run {}: {}", batch.tasks.size(), batch.run_id, run.error);
+    LogDrop("unknown run", std::to_string(batch.tasks.size()) + " tasks of run " + batch.run_id + ": " + run.error,
+            Clock::now());
     ErrorResults(batch, run.error);
     return true;
   }

@@ -19,6 +19,7 @@
 #include "service/run_registry.h"
 #include "service/status_throttle.h"
 #include "service/task_evaluator.h"
+#include "util/log_limiter.h"
 
 namespace cgnp {
 
@@ -99,19 +100,29 @@ class WorkerService {
  private:
   struct Pending {
     dds::TaskBatchMsg batch;
+    std::string sender;   // the participant GUID of the batch's writer
     std::chrono::steady_clock::time_point deadline;
   };
 
   // `options` checked (InputError) and its defaults filled in.
   static WorkerOptions Checked(WorkerOptions options);
   void HandleRunDefinitions();
+  void Forget(const std::string& run_id, const RunRegistry::Change& change);
+  // Forgets the runs whose publisher is gone (at most every 500 ms).
+  void ForgetGoneRuns(std::chrono::steady_clock::time_point now);
   void HandleTasks();
+  // Whether `batch` may be taken at all: its size within the capacity, and room for it.
+  bool Acceptable(const dds::TaskBatchMsg& batch, std::chrono::steady_clock::time_point now);
+  // The participant GUID behind a task batch's writer (cached).
+  std::string TaskSender(dds_instance_handle_t publication);
+  // Logs one line about dropped samples of `kind`, rate-limited (LogLimiter).
+  void LogDrop(const std::string& kind, const std::string& text, std::chrono::steady_clock::time_point now);
   // Queues the pending batches whose definition is known; answers those that cannot be
   // served (rejected run, or waited long enough).
   void ResolvePending(std::chrono::steady_clock::time_point now);
   // Queues `batch` for evaluation, or answers it with errors; false when its run is not
   // known (yet).
-  bool Dispatch(const dds::TaskBatchMsg& batch, bool waited_enough);
+  bool Dispatch(const dds::TaskBatchMsg& batch, const std::string& sender, bool waited_enough);
   void ErrorResults(const dds::TaskBatchMsg& batch, const std::string& error);
   void FlushResults(std::chrono::steady_clock::time_point now);
   int InHand() const;
@@ -139,6 +150,11 @@ class WorkerService {
   std::vector<Pending> pending_;           // batches waiting for their run's definition
   int pending_tasks_ = 0;
   std::uint64_t tasks_received_ = 0;
+  std::map<dds_instance_handle_t, std::string> task_senders_;   // task writers seen
+  // Task batches dropped unanswered: another participant's run, or beyond the capacity.
+  std::uint64_t foreign_tasks_ = 0, excess_tasks_ = 0;
+  LogLimiter drop_log_;
+  std::chrono::steady_clock::time_point next_gone_check_{};
 
   ResultOutbox outbox_;
   StatusThrottle throttle_;
