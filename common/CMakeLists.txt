@@ -29,6 +29,7 @@ add_library(cgnp_util STATIC
   util/thread_pool.cc
   util/json_text.cc
   util/log_limiter.cc
+  util/output_error.cc
   util/number_text.cc
   util/child_process.cc
 )

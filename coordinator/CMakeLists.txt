@@ -58,6 +58,7 @@ target_link_libraries(cgnp_report PUBLIC cgnp_training cgnp_render PkgConfig::CA
 add_executable(cgnp-coordinator
   main.cc
   train_command.cc
+  space_reserve.cc
   seeded_training.cc
   monitor_command.cc
   report_command.cc

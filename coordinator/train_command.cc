@@ -5,6 +5,7 @@
 
 #include <cerrno>
 #include <csignal>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <memory>
@@ -20,8 +21,10 @@
 #include "local_workers.h"
 #include "trainer.h"
 #include "seeded_training.h"
+#include "space_reserve.h"
 #include "training_config.h"
 #include "util/input_error.h"
+#include "util/output_error.h"
 #include "util/thread_pool.h"
 
 namespace cgnp {
@@ -96,6 +99,24 @@ std::string ResumeCommand(const TrainOptions& o) {
   return cmd;
 }
 
+namespace {
+
+// A full disk (or another write failure) mid-run: every output is written through a temp
+// file and a rename, so the last checkpoint stands; the reserve makes room for summary.json.
+int OutputFailed(Trainer& trainer, SpaceReserve& reserve, const TrainOptions& options, const OutputError& e) {
+  reserve.Release();
+  spdlog::error("run failed: {}", e.what());
+  try {
+    trainer.WriteFailure("failed", e.what());
+  } catch (const std::exception& again) {
+    std::fprintf(stderr, "could not write summary.json with status \"failed\" either: %s\n", again.what());
+  }
+  spdlog::error("the last checkpoint stands. Once there is space, resume with:\n  {}", ResumeCommand(options));
+  return 3;
+}
+
+}  // namespace
+
 int RunTrain(const TrainOptions& options) {
   // The files flags name are checked before anything starts, as the config is.
   if (!options.in_process && !options.dds_config.empty()) dds::CheckDdsConfigFile(options.dds_config);
@@ -108,6 +129,8 @@ int RunTrain(const TrainOptions& options) {
   if (options.verify_fraction) plan.config.mutable_dispatch()->set_verify_fraction(*options.verify_fraction);
   PrepareOutDir(options, "checkpoint.pb");
   SetUpLogging(options.out);
+  SpaceReserve reserve(options.out);
+  if (!reserve.error().empty()) spdlog::warn("{}", reserve.error());
   CatchInterrupts();
   spdlog::info("training {} (config {}, seed {}, {} genes, population {} x {} generations)", plan.config.name(),
                options.config, plan.config.seed(), plan.definition.genome_length(), plan.config.ga().population(),
@@ -142,6 +165,8 @@ int RunTrain(const TrainOptions& options) {
     trainer.WriteFailure("interrupted", "interrupted; the checkpoint of the last finished generation stands");
     spdlog::warn("interrupted. Resume with:\n  {}", ResumeCommand(options));
     return 130;
+  } catch (const OutputError& e) {
+    return OutputFailed(trainer, reserve, options, e);
   }
 }
 

@@ -8,31 +8,47 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include "util/input_error.h"
 #include "util/input_file.h"
+#include "util/output_error.h"
 
 namespace cgnp {
 
 std::string ReadFile(const std::string& path) { return ReadInputFile(path); }
 
+namespace {
+
+// Writes all of `content` to the new file `path`; the errno of the first failure, or 0.
+// POSIX calls rather than a stream, so that the reason (ENOSPC above all) is known.
+int WriteNew(const std::string& path, const std::string& content) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) return errno;
+  size_t done = 0;
+  int error = 0;
+  while (done < content.size() && error == 0) {
+    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
+    if (n < 0 && errno != EINTR) error = errno;
+    if (n > 0) done += static_cast<size_t>(n);
+  }
+  if (::close(fd) != 0 && error == 0) error = errno;   // NFS and quotas may report only here
+  return error;
+}
+
+}  // namespace
+
 void WriteFileAtomically(const std::string& path, const std::string& content) {
   const std::string temp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(temp + ": cannot create: " + std::strerror(errno));
-    out << content;
-    out.flush();
-    if (!out) {
-      std::remove(temp.c_str());
-      throw std::runtime_error(temp + ": cannot write");
-    }
+  if (const int error = WriteNew(temp, content); error != 0) {
+    std::remove(temp.c_str());
+    throw OutputError(temp, "cannot write", error);
   }
   if (std::rename(temp.c_str(), path.c_str()) != 0) {
-    const std::string reason = std::strerror(errno);
+    const int error = errno;
     std::remove(temp.c_str());
-    throw std::runtime_error(path + ": cannot replace: " + reason);
+    throw OutputError(path, "cannot replace", error);
   }
 }
 

@@ -11,7 +11,7 @@ std::string ReadFile(const std::string& path);
 
 // Writes `content` to `path` through a temporary file in the same folder and a rename, so
 // that readers see either the old file or the complete new one, never half of it. Throws
-// std::runtime_error naming the file on failure.
+// OutputError (util/output_error.h) naming the file and the reason on failure.
 void WriteFileAtomically(const std::string& path, const std::string& content);
 
 // The folder part of `path` ("a/b/c.txt" -> "a/b", "c.txt" -> ".").
