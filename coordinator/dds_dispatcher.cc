@@ -174,11 +174,19 @@ bool DdsDispatcher::ReaderMatched(const std::string& id, WorkerRegistry::Worker&
   if (!writer) writer = dds::CreateWriter(participant_, task_topic_.get(), dds::TopicKind::kTasks, dds::TaskPartition(id));
   dds_instance_handle_t handles[16];
   const dds_return_t n = dds_get_matched_subscriptions(writer.get(), handles, 16);
-  for (dds_return_t i = 0; i < n && i < 16 && !w.matched; ++i) {
+  std::set<std::string> readers;   // the participants with a task reader in its partition
+  for (dds_return_t i = 0; i < n && i < 16; ++i) {
     dds_builtintopic_endpoint_t* endpoint = dds_get_matched_subscription_data(writer.get(), handles[i]);
     if (!endpoint) continue;
-    w.matched = dds::GuidText(endpoint->participant_key) == w.participant;
+    readers.insert(dds::GuidText(endpoint->participant_key));
     dds_builtintopic_free_endpoint(endpoint);
+  }
+  w.matched = readers.count(w.participant) > 0;
+  if (!w.matched && !w.rival_participant.empty() && readers.count(w.rival_participant)) {
+    spdlog::warn("worker {}: the participant first seen under this id takes no tasks; the one that does takes its place",
+                 id);
+    registry_.Promote(id);
+    w.matched = true;
   }
   return w.matched;
 }

@@ -28,6 +28,10 @@ WorkerRegistry::Change WorkerRegistry::Observe(const dds::WorkerStatusMsg& s,
       writer_alive(w.status.publication_handle)) {
     ++impostor_statuses_;   // another writer claims a live worker's id: a hijack, or a dispose flood
     change.impostor = true;
+    if (s.alive && !s.build_fingerprint.empty()) {
+      if (s.publication_handle != w.rival.publication_handle) w.rival_participant = participant_of();
+      w.rival = s;
+    }
     return change;
   }
   const bool was_alive = w.alive;
@@ -58,6 +62,16 @@ std::vector<std::pair<std::string, WorkerRegistry::Change>> WorkerRegistry::Expi
     out.emplace_back(id, std::move(change));
   }
   return out;
+}
+
+void WorkerRegistry::Promote(const std::string& id) {
+  Worker& w = workers_[id];
+  w.status = w.rival;
+  w.participant = w.rival_participant;
+  w.usable = w.status.build_fingerprint == fingerprint_ && w.status.protocol_version == protocol_version_ &&
+             w.status.capacity > 0;
+  w.rival = {};
+  w.rival_participant.clear();
 }
 
 bool WorkerRegistry::Quarantine(const std::string& id, std::set<std::uint64_t>& released) {

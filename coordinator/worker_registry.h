@@ -26,7 +26,8 @@ namespace cgnp {
 //   writer's participant) while that writer lives: a status or a dispose from any other
 //   writer is an impostor's and changes nothing (counted). Once the bound writer is gone
 //   (the worker stopped, or its participant's lease ran out), the id is free again, so a
-//   worker restarted under its id is accepted.
+//   worker restarted under its id is accepted. The last other live advertiser is kept as the
+//   rival, which the transport promotes when only it has a task reader (Promote).
 // - `matched` (its task reader is matched by our task writer) is the transport's flag; it
 //   is reset here whenever the worker's participant changes or it goes, so that no task is
 //   written before the new reader is there.
@@ -42,6 +43,11 @@ class WorkerRegistry {
     std::string participant;          // its participant's GUID, to tell impostors
     bool matched = false;             // our task writer has matched its task reader
     std::set<std::uint64_t> in_flight;   // ids of the tasks it holds
+    // The last other live writer that advertised this id, and its participant: taken instead
+    // (Promote) when the bound one never had a task reader and this one has (a coordinator
+    // that started during a flood may have seen the flood's status first).
+    dds::WorkerStatusMsg rival;
+    std::string rival_participant;
   };
 
   // What one status changed.
@@ -67,6 +73,10 @@ class WorkerRegistry {
   // The alive workers whose bound writer is gone without a word (its lease ran out while
   // another writer kept the status instance registered): each goes as if it had said so.
   std::vector<std::pair<std::string, Change>> Expire(const WriterAlive& writer_alive);
+
+  // Binds `id` to its rival writer (Worker::rival); the caller checked that the rival's
+  // participant has a task reader and the bound one has none.
+  void Promote(const std::string& id);
 
   // Quarantines `id` (known or not) and returns the tasks it held; false when it already was.
   bool Quarantine(const std::string& id, std::set<std::uint64_t>& released);

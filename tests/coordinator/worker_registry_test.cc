@@ -145,6 +145,21 @@ TEST(WorkerRegistryTest, AnotherWriterClaimingALiveWorkersIdChangesNothing) {
   EXPECT_EQ(registry.impostor_statuses(), 2u);
 }
 
+TEST(WorkerRegistryTest, ARivalWriterIsKeptAndMayBePromoted) {
+  WorkerRegistry registry(kBuild, kProtocol);
+  registry.Observe(Status("a", 1), Participant("FLOOD"), AllAlive);
+  dds::WorkerStatusMsg real = Status("a", 2);
+  real.capacity = 16;
+  registry.Observe(real, Participant("P"), Only({1, 2}));
+  EXPECT_EQ(registry.Find("a")->rival_participant, "P");
+  registry.Promote("a");
+  const WorkerRegistry::Worker* w = registry.Find("a");
+  EXPECT_EQ(w->participant, "P");
+  EXPECT_EQ(w->status.capacity, 16);
+  EXPECT_TRUE(w->rival_participant.empty());
+  EXPECT_TRUE(registry.Observe(Status("a", 1), Participant("FLOOD"), Only({1, 2})).impostor) << "now the other is";
+}
+
 TEST(WorkerRegistryTest, AWorkerWhoseWriterWentWithoutAWordExpiresAndItsIdIsFreeAgain) {
   WorkerRegistry registry(kBuild, kProtocol);
   registry.Observe(Status("a", 1), Participant("P"), AllAlive);

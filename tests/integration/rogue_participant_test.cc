@@ -1,5 +1,6 @@
 // A rogue participant on a run's domain, with the IDL and the same QoS as the service,
-// attacks a run between a real coordinator and a real worker: it hijacks the worker's id,
+// attacks a run between a real coordinator and a real worker: it hijacks the worker's id
+// (before the coordinator starts, and during the run),
 // tampers with the run definition (the real hash over other bytes, and a recomputed hash),
 // disposes and replaces it, forges task batches that would make the worker report errors
 // for the run's tasks, floods the worker's status with disposes, and forges the run's
@@ -102,15 +103,21 @@ TEST(RogueParticipantTest, ChangesNothingInTheRunAndIsCounted) {
   Rogue rogue(domain);
 
   Process worker(WorkerCommand(domain, {"--worker-id", "honest"}), dir / "worker.log");
+  dds::WorkerStatusMsg honest;
+  ASSERT_TRUE(WaitFor([&] {
+    for (auto& s : dds::TakeWorkerStatus(rogue.status_reader.get()))
+      if (s.alive && !s.build_fingerprint.empty()) honest = s;
+    return !honest.worker_id.empty();
+  }, seconds(60)));
+  // Advertised before the coordinator starts, the rogue's copy may be the first it sees; the
+  // participant with a task reader in the worker's partition takes the id all the same.
+  dds::Write(rogue.status_writer.get(), honest);
   Process coordinator(TrainCommand(config, dir / "out", domain), dir / "coordinator.log");
   dds::RunDefinitionMsg run;
-  dds::WorkerStatusMsg honest;
   ASSERT_TRUE(WaitFor([&] {
     for (auto& r : dds::TakeRunDefinitions(rogue.run_reader.get()))
       if (r.alive && !r.definition.empty()) run = r;
-    for (auto& s : dds::TakeWorkerStatus(rogue.status_reader.get()))
-      if (s.alive && !s.build_fingerprint.empty()) honest = s;
-    return !run.run_id.empty() && !honest.worker_id.empty();
+    return !run.run_id.empty();
   }, seconds(60)));
   ASSERT_TRUE(WaitFor([&] { return GenerationsDone(dir / "out") >= 1; }, seconds(60)));
   Attack(rogue, run, honest);
