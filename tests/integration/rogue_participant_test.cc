@@ -60,6 +60,16 @@ dds::RunDefinitionMsg Tampered(dds::RunDefinitionMsg run, bool keep_hash) {
   return run;
 }
 
+// Waits for a sample with data (a build fingerprint) from `take`; `out` is the last one.
+template <typename Msg, typename Take>
+bool WaitForData(Msg& out, Take take) {
+  return WaitFor([&] {
+    for (Msg& m : take())
+      if (m.alive && !m.build_fingerprint.empty()) out = m;
+    return !out.build_fingerprint.empty();
+  }, seconds(60));
+}
+
 void Attack(Rogue& rogue, const dds::RunDefinitionMsg& run, const dds::WorkerStatusMsg& honest) {
   // Hijack: the honest worker's status, fingerprint and all, from another participant, then
   // results under its id.
@@ -104,21 +114,13 @@ TEST(RogueParticipantTest, ChangesNothingInTheRunAndIsCounted) {
 
   Process worker(WorkerCommand(domain, {"--worker-id", "honest"}), dir / "worker.log");
   dds::WorkerStatusMsg honest;
-  ASSERT_TRUE(WaitFor([&] {
-    for (auto& s : dds::TakeWorkerStatus(rogue.status_reader.get()))
-      if (s.alive && !s.build_fingerprint.empty()) honest = s;
-    return !honest.worker_id.empty();
-  }, seconds(60)));
+  ASSERT_TRUE(WaitForData(honest, [&] { return dds::TakeWorkerStatus(rogue.status_reader.get()); }));
   // Advertised before the coordinator starts, the rogue's copy may be the first it sees; the
   // participant with a task reader in the worker's partition takes the id all the same.
   dds::Write(rogue.status_writer.get(), honest);
   Process coordinator(TrainCommand(config, dir / "out", domain), dir / "coordinator.log");
   dds::RunDefinitionMsg run;
-  ASSERT_TRUE(WaitFor([&] {
-    for (auto& r : dds::TakeRunDefinitions(rogue.run_reader.get()))
-      if (r.alive && !r.definition.empty()) run = r;
-    return !run.run_id.empty();
-  }, seconds(60)));
+  ASSERT_TRUE(WaitForData(run, [&] { return dds::TakeRunDefinitions(rogue.run_reader.get()); }));
   ASSERT_TRUE(WaitFor([&] { return GenerationsDone(dir / "out") >= 1; }, seconds(60)));
   Attack(rogue, run, honest);
 
