@@ -241,8 +241,13 @@ void WorkerService::HandleRunDefinitions() {
       case RunRegistry::Change::kNone: break;
       case RunRegistry::Change::kLearned: log_->info("learned {}", change.text); break;
       case RunRegistry::Change::kRejected: LogDrop("rejected", "ignoring " + change.text, now); break;
-      case RunRegistry::Change::kMismatch: LogDrop("mismatch", change.text, now); break;
-      case RunRegistry::Change::kForeign: LogDrop("foreign definition", change.text, now); break;
+      case RunRegistry::Change::kMismatch:
+        LogDrop("mismatch", change.text + " (" + std::to_string(runs_.mismatched_definitions()) + " so dropped)", now);
+        break;
+      case RunRegistry::Change::kForeign:
+        LogDrop("foreign definition",
+                change.text + " (" + std::to_string(runs_.foreign_definitions()) + " so dropped)", now);
+        break;
       case RunRegistry::Change::kForgotten: Forget(msg.run_id, change); break;
     }
   }
