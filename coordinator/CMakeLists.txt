@@ -76,6 +76,7 @@ target_link_libraries(cgnp_dashboard PUBLIC cgnp_training PRIVATE PkgConfig::HTT
 add_executable(cgnp-coordinator
   main.cc
   train_command.cc
+  space_reserve.cc
   seeded_training.cc
   monitor_command.cc
   report_command.cc

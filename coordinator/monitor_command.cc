@@ -16,8 +16,12 @@
 namespace cgnp {
 namespace {
 
-nlohmann::json ToJson(const dds::Progress& p) {
+// One row per run and writer (ProgressTable): a record forged under a real run's id by
+// another participant shows as a row of its own, with its writer.
+nlohmann::json ToJson(const ProgressRow& row) {
+  const dds::Progress& p = row.progress;
   return {{"run_id", p.run_id},
+          {"writer", row.writer},
           {"name", p.name},
           {"phase", p.phase},
           {"generation", p.generation},
@@ -30,23 +34,35 @@ nlohmann::json ToJson(const dds::Progress& p) {
           {"elapsed_s", p.elapsed_s},
           {"eta_s", p.eta_s},
           {"message", p.message},
+          {"samples_dropped", p.samples_dropped},
           {"alive", p.alive}};
 }
 
-void PrintTable(const std::map<std::string, dds::Progress>& runs) {
-  std::printf("%-28s %-13s %9s %12s %12s %11s %7s %8s\n", "run", "phase", "gen", "best", "mean", "evaluations",
-              "workers", "eta");
-  for (const auto& [id, p] : runs)
-    std::printf("%-28s %-13s %4d/%-4d %12.6g %12.6g %11llu %7d %7.0fs\n", id.c_str(),
-                (p.alive ? p.phase : p.phase + "(gone)").c_str(), p.generation, p.generations, p.best, p.mean,
-                static_cast<unsigned long long>(p.evaluations_done), p.workers_alive, p.eta_s);
-  std::fflush(stdout);
+nlohmann::json ToJson(const std::map<ProgressTable::Key, ProgressRow>& rows) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& [key, row] : rows) list.push_back(ToJson(row));
+  return list;
 }
 
-void PrintJson(const std::map<std::string, dds::Progress>& runs, int indent) {
-  nlohmann::json list = nlohmann::json::array();
-  for (const auto& [id, p] : runs) list.push_back(ToJson(p));
-  std::printf("%s", JsonText(list, indent).c_str());
+// `text` with every byte outside printable ASCII as '?': strings off the wire may hold
+// anything, terminal escapes included.
+std::string Printable(const std::string& text) {
+  std::string out = text;
+  for (char& c : out)
+    if (c < 0x20 || c > 0x7e) c = '?';
+  return out;
+}
+
+void PrintTable(const std::map<ProgressTable::Key, ProgressRow>& rows) {
+  std::printf("%-28s %-16s %-13s %9s %12s %12s %11s %7s %8s %8s\n", "run", "writer", "phase", "gen", "best", "mean",
+              "evaluations", "workers", "dropped", "eta");
+  for (const auto& [key, row] : rows) {
+    const dds::Progress& p = row.progress;
+    std::printf("%-28s %-16s %-13s %4d/%-4d %12.6g %12.6g %11llu %7d %8llu %7.0fs\n", Printable(p.run_id).c_str(),
+                row.writer.c_str(), Printable(p.alive ? p.phase : p.phase + "(gone)").c_str(), p.generation,
+                p.generations, p.best, p.mean, static_cast<unsigned long long>(p.evaluations_done), p.workers_alive,
+                static_cast<unsigned long long>(p.samples_dropped), p.eta_s);
+  }
   std::fflush(stdout);
 }
 
@@ -64,26 +80,30 @@ int RunMonitor(const MonitorOptions& options) {
   while (!StopRequested()) {
     bool changed = false;
     for (const dds::Progress& p : reader.Take()) {
-      const ProgressTable::Change change = table.Merge(p);
+      const ProgressTable::Change change = table.Merge(p, [&] { return reader.WriterOf(p); });
       if (change == ProgressTable::Change::kNewRun) last_new = Clock::now();
       changed = changed || change != ProgressTable::Change::kNone;
     }
     const double waited = std::chrono::duration<double>(Clock::now() - start).count();
     if (options.once) {
       const bool settled =
-          !table.runs().empty() && std::chrono::duration<double>(Clock::now() - last_new).count() > 0.5;
+          !table.rows().empty() && std::chrono::duration<double>(Clock::now() - last_new).count() > 0.5;
       if (settled || waited > options.timeout_s) break;
     } else if (changed) {
-      if (options.json) PrintJson(table.runs(), 0);
-      else PrintTable(table.runs());
+      if (options.json) {
+        std::printf("%s", JsonText(ToJson(table.rows()), 0).c_str());
+        std::fflush(stdout);
+      } else {
+        PrintTable(table.rows());
+      }
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
   if (options.once) {
-    if (options.json) PrintJson(table.runs(), 2);
-    else PrintTable(table.runs());
+    if (options.json) std::printf("%s", JsonText(ToJson(table.rows())).c_str());
+    else PrintTable(table.rows());
   }
-  return table.runs().empty() && options.once ? 1 : 0;
+  return table.rows().empty() && options.once ? 1 : 0;
 }
 
 }  // namespace cgnp

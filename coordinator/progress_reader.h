@@ -1,6 +1,7 @@
 #ifndef CGNP_COORDINATOR_PROGRESS_READER_H_
 #define CGNP_COORDINATOR_PROGRESS_READER_H_
 
+#include <string>
 #include <vector>
 
 #include "dds/entity.h"
@@ -9,8 +10,10 @@
 namespace cgnp {
 
 // A reader of cgnp_progress on `domain`, the topic being durable: a reader created late
-// still gets every live run's last record. The DDS config must have been chosen first
-// (dds::SelectDdsConfig). What `monitor` and `dashboard` read the runs through.
+// still gets every live run's last record. It keeps 16 samples per instance, so that a
+// flood of forged records under a run's id cannot push the real one out before it is taken.
+// The DDS config must have been chosen first (dds::SelectDdsConfig). What `monitor` and
+// `dashboard` read the runs through.
 class ProgressReader {
  public:
   explicit ProgressReader(int domain);
@@ -18,6 +21,9 @@ class ProgressReader {
   // The records that arrived since the last call (dds::TakeProgress: malformed samples are
   // dropped there), for a ProgressTable to fold in.
   std::vector<dds::Progress> Take();
+
+  // The GUID (first 8 bytes, hex) of the participant that wrote `record`.
+  std::string WriterOf(const dds::Progress& record) const;
 
  private:
   dds::Entity participant_;

@@ -5,6 +5,7 @@
 #include <functional>
 #include <map>
 #include <set>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,12 @@ namespace cgnp {
 // - A worker is eligible for tasks when it is alive, usable and not quarantined.
 // - A worker that loses liveliness, or is quarantined, releases every task it holds: the
 //   caller gives those to others. Quarantine is for good (results are dropped from then on).
+// - A worker id is bound to the status writer that first advertised it (and so to that
+//   writer's participant) while that writer lives: a status or a dispose from any other
+//   writer is an impostor's and changes nothing (counted). Once the bound writer is gone
+//   (the worker stopped, or its participant's lease ran out), the id is free again, so a
+//   worker restarted under its id is accepted. The last other live advertiser is kept as the
+//   rival, which the transport promotes when only it has a task reader (Promote).
 // - `matched` (its task reader is matched by our task writer) is the transport's flag; it
 //   is reset here whenever the worker's participant changes or it goes, so that no task is
 //   written before the new reader is there.
@@ -36,11 +43,17 @@ class WorkerRegistry {
     std::string participant;          // its participant's GUID, to tell impostors
     bool matched = false;             // our task writer has matched its task reader
     std::set<std::uint64_t> in_flight;   // ids of the tasks it holds
+    // The last other live writer that advertised this id, and its participant: taken instead
+    // (Promote) when the bound one never had a task reader and this one has (a coordinator
+    // that started during a flood may have seen the flood's status first).
+    dds::WorkerStatusMsg rival;
+    std::string rival_participant;
   };
 
   // What one status changed.
   struct Change {
     bool joined = false;              // became alive and usable
+    bool impostor = false;            // from another writer than the live one bound to the id
     bool gone = false;                // lost liveliness
     std::string ignored;              // the reason, the first time it is found unusable
     std::set<std::uint64_t> released; // the tasks it held when it went
@@ -49,9 +62,21 @@ class WorkerRegistry {
   // `fingerprint` and `protocol_version`: what a usable worker must advertise.
   WorkerRegistry(std::string fingerprint, int protocol_version);
 
+  // Whether the writer behind a publication handle is still there (matched).
+  using WriterAlive = std::function<bool(dds_instance_handle_t)>;
+
   // Applies one status sample. `participant_of` returns the GUID of the participant that
   // wrote it; it is called only for a first status or one from a new writer.
-  Change Observe(const dds::WorkerStatusMsg& status, const std::function<std::string()>& participant_of);
+  Change Observe(const dds::WorkerStatusMsg& status, const std::function<std::string()>& participant_of,
+                 const WriterAlive& writer_alive);
+
+  // The alive workers whose bound writer is gone without a word (its lease ran out while
+  // another writer kept the status instance registered): each goes as if it had said so.
+  std::vector<std::pair<std::string, Change>> Expire(const WriterAlive& writer_alive);
+
+  // Binds `id` to its rival writer (Worker::rival); the caller checked that the rival's
+  // participant has a task reader and the bound one has none.
+  void Promote(const std::string& id);
 
   // Quarantines `id` (known or not) and returns the tasks it held; false when it already was.
   bool Quarantine(const std::string& id, std::set<std::uint64_t>& released);
@@ -70,15 +95,19 @@ class WorkerRegistry {
   // Workers quarantined, in the order they were caught.
   const std::vector<std::string>& quarantined() const { return quarantined_; }
   size_t ignored_count() const { return ignored_.size(); }
+  std::uint64_t impostor_statuses() const { return impostor_statuses_; }
 
  private:
   std::string Unusable(const dds::WorkerStatusMsg& s) const;
+  // Marks `w` gone and hands back what it held.
+  static void Leave(Worker& w, Change& change);
 
   std::string fingerprint_;
   int protocol_version_;
   std::map<std::string, Worker> workers_;
   std::set<std::string> ignored_;
   std::vector<std::string> quarantined_;
+  std::uint64_t impostor_statuses_ = 0;
 };
 
 }  // namespace cgnp

@@ -24,11 +24,13 @@ namespace {
 // The live runs, folded in by the DDS thread and read by the HTTP threads.
 class LiveRuns {
  public:
-  void Fold(const std::vector<dds::Progress>& records) {
+  // The curve takes only the records of each run's first writer: a forged record under a
+  // run's id gets a row of its own in the table and no point on the run's curve.
+  void Fold(const std::vector<dds::Progress>& records, const ProgressReader& reader) {
     std::lock_guard<std::mutex> lock(mutex_);
     for (const dds::Progress& p : records) {
-      table_.Merge(p);
-      history_.Add(p);
+      table_.Merge(p, [&] { return reader.WriterOf(p); });
+      if (table_.FromFirstWriter(p)) history_.Add(p);
     }
   }
 
@@ -80,7 +82,7 @@ int RunDashboard(const DashboardOptions& options) {
   // Often: cgnp_progress keeps one record per run (KEEP_LAST 1), so a record not taken
   // before the run's next one is lost to the curve; an empty take costs next to nothing.
   while (!StopRequested()) {
-    live.Fold(reader.Take());
+    live.Fold(reader.Take(), reader);
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   server.Stop();

@@ -26,7 +26,7 @@ namespace cgnp {
 //   running or lost for a live run), message.
 struct DashboardView {
   std::vector<FolderRun> folders;
-  std::map<std::string, dds::Progress> live;   // by run id (ProgressTable)
+  std::map<std::string, dds::Progress> live;   // by run id, as its first writer tells it (ProgressTable::runs)
   const LiveHistory* history = nullptr;
 };
 
