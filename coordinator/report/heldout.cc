@@ -70,13 +70,14 @@ std::vector<std::string> HeldoutMetrics(const pb::Scenario& scenario) {
   return type ? type->heldout_metrics : std::vector<std::string>{};
 }
 
-MainFigure MainFigureOf(Stage stage) {
-  if (IsGoalStage(stage)) return {shot_metric::kSaveRate, true};
+MainFigure MainFigureOf(const pb::Scenario& scenario) {
+  const ScenarioType* type = FindScenarioType(scenario.kind_case());
+  if (type && !type->main_rate.empty()) return {type->main_rate, true};
   return {kFitness, false};
 }
 
-std::vector<MainFigure> JudgedFiguresOf(Stage stage) {
-  std::vector<MainFigure> figures = {MainFigureOf(stage)};
+std::vector<MainFigure> JudgedFiguresOf(const pb::Scenario& scenario) {
+  std::vector<MainFigure> figures = {MainFigureOf(scenario)};
   if (figures.front().metric != kFitness) figures.push_back({kFitness, false});
   return figures;
 }

@@ -61,18 +61,19 @@ pb::Scenario HeldoutScenario(const pb::Scenario& scenario);
 // its type's heldout_metrics.
 std::vector<std::string> HeldoutMetrics(const pb::Scenario& scenario);
 
-// The stage's main held-out figure: the save rate for goal stages (a share, shown in percent,
-// its differences in percentage points), fitness otherwise. Every main figure is better higher.
+// A stage's main held-out figure, as its scenario type says (ScenarioType::main_rate): the
+// save rate for goal scenarios (a share, shown in percent, its differences in percentage
+// points), fitness otherwise. Every main figure is better higher.
 struct MainFigure {
   std::string metric;
   bool rate = false;
 };
-MainFigure MainFigureOf(Stage stage);
+MainFigure MainFigureOf(const pb::Scenario& scenario);
 
-// The figures the seed comparisons are judged on: the main one, then, for goal stages, the
+// The figures the seed comparisons are judged on: the main one, then, for a rate, the
 // fitness too (the objective training maximises: a template that already saves every shot
 // can only be beaten there).
-std::vector<MainFigure> JudgedFiguresOf(Stage stage);
+std::vector<MainFigure> JudgedFiguresOf(const pb::Scenario& scenario);
 
 // Evaluates every controller in `scenario` (HeldoutScenario) with `seed`, on a pool of at most
 // UsableCores() threads, and returns per controller, in order, {"fitness", metrics...}.

@@ -128,8 +128,4 @@ const ThesisStage& ThesisOf(Stage stage) {
   return kPursuit;
 }
 
-bool IsGoalStage(Stage stage) {
-  return stage == Stage::kDefending || stage == Stage::kKeeper || stage == Stage::kKeeperThesisConditions;
-}
-
 }  // namespace cgnp::report

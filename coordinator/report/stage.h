@@ -34,9 +34,6 @@ struct ThesisStage {
 };
 const ThesisStage& ThesisOf(Stage stage);
 
-// Whether the stage's scenario is a goal scenario (shots, saves), held out over shots.
-bool IsGoalStage(Stage stage);
-
 }  // namespace cgnp::report
 
 #endif  // CGNP_COORDINATOR_REPORT_STAGE_H_

@@ -183,9 +183,9 @@ std::string HeldoutTable(Stage stage, const ScenarioType& type, const nlohmann::
 }
 
 // What the held-out table says, in a sentence.
-std::string HeldoutVerdict(Stage stage, const nlohmann::json& heldout) {
+std::string HeldoutVerdict(Stage stage, const pb::Scenario& scenario, const nlohmann::json& heldout) {
   const nlohmann::json& t = heldout.at("trained");
-  if (IsGoalStage(stage)) {
+  if (MainFigureOf(scenario).rate) {
     const nlohmann::json& pong = heldout.at("pong_keeper");
     const nlohmann::json& still = heldout.at("still_keeper");
     std::string text = "The trained keeper saves " + Percent(Value(t, shot_metric::kSaveRate)) + " of the held-out shots, the Pong keeper " +
@@ -226,9 +226,9 @@ std::string FigureName(const MainFigure& figure) { return figure.rate ? "save ra
 
 // The paragraph under the held-out table: final − X on the main figure for every other
 // controller of the table.
-std::string WhatTrainingAddedText(Stage stage, const nlohmann::json& heldout,
+std::string WhatTrainingAddedText(const pb::Scenario& scenario, const nlohmann::json& heldout,
                                   const std::vector<HeldoutController>& controllers) {
-  const MainFigure figure = MainFigureOf(stage);
+  const MainFigure figure = MainFigureOf(scenario);
   std::vector<std::string> keys;
   for (const HeldoutController& c : controllers)
     if (c.key != "trained") keys.push_back(c.key);
@@ -258,7 +258,7 @@ std::string SeedKey(const SeedRun& seed) { return "seed_" + std::to_string(seed.
 // heldout.json's "seeds": every seed's ladder on the held-out shots, and their aggregation.
 nlohmann::json SeedsJson(const StageRun& run, const nlohmann::json& heldout, const std::vector<HeldoutController>& controllers,
                          const std::vector<nlohmann::json>& results) {
-  const MainFigure figure = MainFigureOf(run.stage);
+  const MainFigure figure = MainFigureOf(run.plan.definition.scenario());
   nlohmann::json out = {{"count", run.seeds->seeds.size()},
                         {"chosen_by", run.seeds->chosen_by},
                         {"metric", figure.metric},
@@ -275,7 +275,7 @@ nlohmann::json SeedsJson(const StageRun& run, const nlohmann::json& heldout, con
   }
   // The aggregation on every judged figure ("by_metric"); the main figure's also at the top.
   out["by_metric"] = nlohmann::json::object();
-  for (const MainFigure& judged : JudgedFiguresOf(run.stage)) {
+  for (const MainFigure& judged : JudgedFiguresOf(run.plan.definition.scenario())) {
     std::vector<SeedFigures> figures;
     for (const SeedRun& seed : run.seeds->seeds) {
       if (!seed.done()) continue;
@@ -298,7 +298,7 @@ nlohmann::json SeedsJson(const StageRun& run, const nlohmann::json& heldout, con
 
 // "Across N training seeds": per seed a row, mean ± sd and best, and the paired comparisons.
 std::string SeedsSection(const StageRun& run, const nlohmann::json& seeds) {
-  const MainFigure figure = MainFigureOf(run.stage);
+  const MainFigure figure = MainFigureOf(run.plan.definition.scenario());
   auto number = [](const nlohmann::json& j, const char* key) {
     return j.contains(key) && j.at(key).is_number() ? j.at(key).get<double>() : std::nan("");
   };
@@ -336,7 +336,7 @@ std::string SeedsSection(const StageRun& run, const nlohmann::json& seeds) {
   Table paired({"comparison", "mean difference", "paired standard error", "seeds",
                 "beats by more than the paired standard error"},
                {false, true, true, true, false});
-  for (const MainFigure& judged : JudgedFiguresOf(run.stage)) {
+  for (const MainFigure& judged : JudgedFiguresOf(run.plan.definition.scenario())) {
     if (!seeds.contains("by_metric") || !seeds.at("by_metric").contains(judged.metric)) continue;
     const nlohmann::json& by = seeds.at("by_metric").at(judged.metric);
     for (const auto& [key, label] : {std::pair{"final_minus_gen0_best", "final \u2212 gen-0 best"},
@@ -453,9 +453,9 @@ std::string Report(const StageRun& run, const nlohmann::json& heldout, const std
         std::to_string(run.plan.definition.evaluation_seed()) + "); every controller faces the same ";
   const std::string unit = type.size(scenario).unit;
   md += std::to_string(heldout.value(unit, 0)) + " " + unit;
-  md += " ([heldout.json](heldout.json)). " + HeldoutVerdict(run.stage, heldout) + "\n\n";
+  md += " ([heldout.json](heldout.json)). " + HeldoutVerdict(run.stage, run.plan.definition.scenario(), heldout) + "\n\n";
   md += HeldoutTable(run.stage, type, heldout, controllers) + "\n";
-  md += WhatTrainingAddedText(run.stage, heldout, controllers) + "\n";
+  md += WhatTrainingAddedText(run.plan.definition.scenario(), heldout, controllers) + "\n";
   md += "The thesis's own-world figures come from its own simulator and shots; ours from this platform (the fitness of "
         "the thesis row is its training fitness). Rows \"thesis's network, in our world\" are the thesis's saved "
         "networks evaluated here (docs/CALIBRATION.md).\n";

@@ -120,6 +120,7 @@ ScenarioType MakeType() {
   type.results = &ShotResults;
   type.episode = &Episode;
   type.heldout_metrics = ShotHeldoutMetrics();
+  type.main_rate = shot_metric::kSaveRate;
   type.heldout_columns = ShotHeldoutColumns();
   type.heldout_columns.push_back(FitnessColumn());
   return type;

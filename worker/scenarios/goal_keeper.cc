@@ -190,6 +190,7 @@ ScenarioType MakeType() {
   type.results = &Results;
   type.episode = &Episode;
   type.heldout_metrics = ShotHeldoutMetrics();
+  type.main_rate = shot_metric::kSaveRate;
   type.heldout_metrics.insert(type.heldout_metrics.end(), {kTimeInFront, kDisplacements, kRecoveries});
   type.heldout_columns = ShotHeldoutColumns();
   type.heldout_columns.insert(type.heldout_columns.end(), {{"time in front (s)", kTimeInFront, Shown::kFixed, 1},

@@ -74,6 +74,9 @@ struct ScenarioType {
   // columns after the controller's name.
   std::vector<std::string> heldout_metrics;
   std::vector<ReportColumn> heldout_columns;
+  // The rate a stage on this scenario is judged by in reports ("save_rate"); empty: its
+  // fitness.
+  std::string main_rate;
 };
 
 // Every scenario type, in the order messages list them.

@@ -9,8 +9,19 @@ namespace {
 using cgnp::report::MainFigure;
 using cgnp::report::MainFigureOf;
 using cgnp::report::SignedDifference;
-using cgnp::report::Stage;
 using cgnp::report::WhatTrainingAdded;
+
+// A scenario of one kind, its fields unset: what MainFigureOf reads is the kind.
+template <typename Kind>
+cgnp::pb::Scenario ScenarioOf(Kind* (cgnp::pb::Scenario::*mutable_kind)()) {
+  cgnp::pb::Scenario scenario;
+  (scenario.*mutable_kind)();
+  return scenario;
+}
+const cgnp::pb::Scenario kDefending = ScenarioOf(&cgnp::pb::Scenario::mutable_goal_defending);
+const cgnp::pb::Scenario kKeeper = ScenarioOf(&cgnp::pb::Scenario::mutable_goal_keeper);
+const cgnp::pb::Scenario kPursuit = ScenarioOf(&cgnp::pb::Scenario::mutable_target_pursuit);
+const cgnp::pb::Scenario kRotation = ScenarioOf(&cgnp::pb::Scenario::mutable_target_rotation);
 
 const nlohmann::json kHeldout = {
     {"stage", "defending"},
@@ -22,14 +33,14 @@ const nlohmann::json kHeldout = {
     {"still_keeper", {{"fitness", -3.0}, {"save_rate", 0.301}}}};
 
 TEST(TrainingAddedTest, GoalStagesCompareSaveRatesAndOtherStagesFitness) {
-  EXPECT_EQ(MainFigureOf(Stage::kDefending).metric, "save_rate");
-  EXPECT_TRUE(MainFigureOf(Stage::kKeeper).rate);
-  EXPECT_EQ(MainFigureOf(Stage::kPursuit).metric, "fitness");
-  EXPECT_FALSE(MainFigureOf(Stage::kRotation).rate);
+  EXPECT_EQ(MainFigureOf(kDefending).metric, "save_rate");
+  EXPECT_TRUE(MainFigureOf(kKeeper).rate);
+  EXPECT_EQ(MainFigureOf(kPursuit).metric, "fitness");
+  EXPECT_FALSE(MainFigureOf(kRotation).rate);
 }
 
 TEST(TrainingAddedTest, FinalMinusEachControllerInTheOrderGivenSkippingAbsentOnes) {
-  const auto gains = WhatTrainingAdded(kHeldout, MainFigureOf(Stage::kDefending),
+  const auto gains = WhatTrainingAdded(kHeldout, MainFigureOf(kDefending),
                                        {"template", "gen0_best", "ga_best", "absent", "pong_keeper", "still_keeper"});
   ASSERT_EQ(gains.size(), 5u);
   const std::vector<std::pair<std::string, double>> expected = {
@@ -38,10 +49,10 @@ TEST(TrainingAddedTest, FinalMinusEachControllerInTheOrderGivenSkippingAbsentOne
     EXPECT_EQ(gains[i].key, expected[i].first);
     EXPECT_NEAR(gains[i].difference, expected[i].second, 1e-12) << expected[i].first;
   }
-  const auto fitness = WhatTrainingAdded(kHeldout, MainFigureOf(Stage::kPursuit), {"template"});
+  const auto fitness = WhatTrainingAdded(kHeldout, MainFigureOf(kPursuit), {"template"});
   ASSERT_EQ(fitness.size(), 1u);
   EXPECT_NEAR(fitness[0].difference, 0.04, 1e-12);
-  EXPECT_TRUE(WhatTrainingAdded({{"template", {{"fitness", 1}}}}, MainFigureOf(Stage::kPursuit), {"template"}).empty());
+  EXPECT_TRUE(WhatTrainingAdded({{"template", {{"fitness", 1}}}}, MainFigureOf(kPursuit), {"template"}).empty());
 }
 
 TEST(TrainingAddedTest, DifferencesAreSignedInPercentagePointsOrFitness) {
