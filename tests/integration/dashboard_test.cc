@@ -12,7 +12,6 @@
 #include <cstdio>
 #include <fstream>
 #include <optional>
-#include <regex>
 
 #include <nlohmann/json.hpp>
 
@@ -33,16 +32,21 @@ class DashboardTest : public ::testing::Test {
                                                 "127.0.0.1:0", "--domain", std::to_string(TestDomain()),
                                                 "--dds-config", LoopbackConfig()},
                        dir_ / "dashboard.log");
-    const std::regex url("dashboard: http://127\\.0\\.0\\.1:([0-9]+)/");
-    std::smatch match;
+    // The port the line "dashboard: http://127.0.0.1:PORT/" names (no <regex>: GCC 12's
+    // warns under the sanitizer build).
+    const std::string prefix = "dashboard: http://127.0.0.1:";
     ASSERT_TRUE(WaitFor(
         [&] {
           const std::string log = ReadText(dir_ / "dashboard.log");
-          return std::regex_search(log, match, url);
+          const size_t at = log.find(prefix);
+          if (at == std::string::npos) return false;
+          const size_t digits = at + prefix.size(), slash = log.find('/', digits);
+          if (slash == std::string::npos || slash == digits) return false;
+          port_ = std::stoi(log.substr(digits, slash - digits));
+          return true;
         },
         seconds(10)))
         << ReadText(dir_ / "dashboard.log");
-    port_ = std::stoi(match[1]);
   }
 
   httplib::Result Get(const std::string& path) const {
