@@ -31,7 +31,14 @@ namespace {
 namespace fs = std::filesystem;
 using namespace cgnp::testing;
 
+#if defined(__SANITIZE_ADDRESS__)
+// Under ASan + UBSan the programs run several times slower (measured: the slowest case took
+// 0.71 s in a plain build, 5.67 s in the sanitizer build on a loaded machine); the bound is
+// there to catch hangs, not to time them.
+constexpr auto kCaseTimeLimit = std::chrono::seconds(15);
+#else
 constexpr auto kCaseTimeLimit = std::chrono::seconds(5);
+#endif
 
 // One malformed input. `{d}` in files' names, contents, args and `expect` stands for the
 // case's own folder, `{src}` for the source tree.
