@@ -1,6 +1,8 @@
 // The environment variables a robot sees (README, "Environment variables").
 #include "sim/sensors.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "sim/geometry.h"
@@ -108,6 +110,31 @@ TEST(SensorsTest, RobotEnvironmentReadsTheWorld) {
   // The point (line x, 200) is 100 mm west and 200 mm north: atan(100/200) to the left.
   EXPECT_NEAR(env.Read(var::kRobotLeftGoalInterceptAbsAngle, pb::TARGET_BALL),
               std::atan2(100.0, 200.0) * 180 / M_PI, 1e-3);
+}
+
+// While the ball does not head for the line, the interception point is the platform's choice:
+// level with the ball (the default), the robot's own point, none, or the line's centre.
+TEST(SensorsTest, AStillBallsInterceptionPointIsThePlatformsDefinition) {
+  using I = PlatformSettings::Interception;
+  const Pose keeper{field::kKeeperLineX, -150, 90};   // on the line, 150 mm south of its centre
+  const Point ball{0, 120};                              // still, north of the centre
+  struct Case { I definition; double expected_distance; };
+  for (const Case& c : {Case{I::kBallLevel, 270}, Case{I::kRobotPoint, 0}, Case{I::kLineCentre, 150}}) {
+    PlatformSettings platform;
+    platform.interception = c.definition;
+    SoccerWorld world(platform);
+    world.AddRobot(keeper);
+    world.AddBall(ball.x, ball.y, /*sensor=*/false, 0);
+    const RobotEnvironment env(world, 0, 0);
+    EXPECT_NEAR(env.Read(var::kLeftGoalInterceptDistance, pb::TARGET_BALL), c.expected_distance, 1e-3)
+        << "definition " << static_cast<int>(c.definition);
+  }
+  PlatformSettings undefined;
+  undefined.interception = I::kUndefined;
+  SoccerWorld world(undefined);
+  world.AddRobot(keeper);
+  world.AddBall(ball.x, ball.y, /*sensor=*/false, 0);
+  EXPECT_TRUE(std::isnan(RobotEnvironment(world, 0, 0).Read(var::kLeftGoalInterceptDistance, pb::TARGET_BALL)));
 }
 
 }  // namespace

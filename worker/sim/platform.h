@@ -32,7 +32,7 @@ struct PlatformSettings {
   // for a 75 mm robot).
   double keeper_line_mm = 75;
   // The interception point while the ball does not head for the keeper line.
-  enum class Interception { kBallLevel, kRobotPoint, kUndefined };
+  enum class Interception { kBallLevel, kRobotPoint, kUndefined, kLineCentre };
   Interception interception = Interception::kBallLevel;
   bool intercept_angle_unwrapped = false;
   // How far the keeper line reaches either side of the field's centre line: by default the

@@ -75,6 +75,7 @@ std::optional<Point> RobotEnvironment::InterceptionPoint(const Point& robot) con
   switch (world_.platform().interception) {
     case PlatformSettings::Interception::kRobotPoint: return sensing::NearestKeeperLinePoint(robot, line_x_, line_half_length_);
     case PlatformSettings::Interception::kUndefined: return std::nullopt;
+    case PlatformSettings::Interception::kLineCentre: return Point{line_x_, 0};
     default: return sensing::Interception(ball, velocity, line_x_, line_half_length_);
   }
 }
