@@ -43,7 +43,7 @@ DdsDispatcher::DdsDispatcher(dds_entity_t participant, const pb::RunDefinition& 
       settings_(settings),
       interrupted_(interrupted),
       run_id_(NewRunId(definition.name())),
-      registry_(kBuildFingerprint, cgnp_PROTOCOL_VERSION),
+      registry_(kBuildFingerprint, cgnp_WIRE_PROTOCOL_VERSION),
       schedule_(settings),
       admission_(run_id_, settings.max_task_failures()),
       wait_(settings.no_worker_timeout_s()) {
@@ -86,7 +86,7 @@ void DdsDispatcher::PublishRunDefinition() {
   msg.run_id = run_id_;
   msg.content_hash = content_hash_;
   msg.build_fingerprint = kBuildFingerprint;
-  msg.protocol_version = cgnp_PROTOCOL_VERSION;
+  msg.protocol_version = cgnp_WIRE_PROTOCOL_VERSION;
   msg.definition = definition_.SerializeAsString();
   dds::Write(run_writer_.get(), msg);
 }

@@ -184,6 +184,12 @@ add_dependencies(cgnp_hosts_tests cgnp-worker cgnp-coordinator)
 gtest_discover_tests(cgnp_hosts_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS integration TIMEOUT 300 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 
+# fastddsgen (Fast DDS's IDL compiler) accepts idl/cgnp.idl as it is, without -cs; skipped,
+# and shown as skipped, where it is not installed. (idlc compiles the IDL in every build.)
+add_test(NAME FastddsgenAcceptsTheIdl
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/idl/fastddsgen_test.sh ${PROJECT_SOURCE_DIR}/idl/cgnp.idl)
+set_tests_properties(FastddsgenAcceptsTheIdl PROPERTIES TIMEOUT 120 LABELS integration SKIP_RETURN_CODE 77)
+
 # The whole pipeline (scripts/train.sh) with the tiny presets, over DDS on domain 232.
 add_test(NAME TinyPipeline COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/tiny_pipeline_test.sh
          $<TARGET_FILE_DIR:cgnp-coordinator> 232)

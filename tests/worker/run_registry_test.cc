@@ -15,7 +15,7 @@ namespace {
 using Change = RunRegistry::Change;
 using Lookup = RunRegistry::Lookup;
 
-RunRegistry Registry() { return RunRegistry(kBuildFingerprint, cgnp_PROTOCOL_VERSION); }
+RunRegistry Registry() { return RunRegistry(kBuildFingerprint, cgnp_WIRE_PROTOCOL_VERSION); }
 
 // `msg` with another evaluation seed, hashed again as anyone can.
 dds::RunDefinitionMsg Reseeded(dds::RunDefinitionMsg msg, std::uint64_t seed) {
@@ -72,8 +72,8 @@ TEST(RunRegistryTest, AnotherBuildOrProtocolIsRejectedWithTheReason) {
   EXPECT_EQ(lookup.error, rejected.text);
 
   dds::RunDefinitionMsg protocol = testing_run::DefinitionMsg("r2");
-  protocol.protocol_version = cgnp_PROTOCOL_VERSION + 1;
-  EXPECT_NE(runs.Apply(protocol).text.find("needs protocol " + std::to_string(cgnp_PROTOCOL_VERSION + 1)),
+  protocol.protocol_version = cgnp_WIRE_PROTOCOL_VERSION + 1;
+  EXPECT_NE(runs.Apply(protocol).text.find("needs protocol " + std::to_string(cgnp_WIRE_PROTOCOL_VERSION + 1)),
             std::string::npos);
 }
 

@@ -32,7 +32,7 @@ inline dds::RunDefinitionMsg DefinitionMsg(const std::string& run_id) {
   msg.definition = definition.SerializeAsString();
   msg.content_hash = Fnv1a64(msg.definition);
   msg.build_fingerprint = kBuildFingerprint;
-  msg.protocol_version = cgnp_PROTOCOL_VERSION;
+  msg.protocol_version = cgnp_WIRE_PROTOCOL_VERSION;
   return msg;
 }
 

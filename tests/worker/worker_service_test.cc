@@ -114,7 +114,7 @@ TestRun MakeRun(const std::string& run_id) {
   run.msg.definition = run.definition.SerializeAsString();
   run.msg.content_hash = Fnv1a64(run.msg.definition);
   run.msg.build_fingerprint = kBuildFingerprint;
-  run.msg.protocol_version = cgnp_PROTOCOL_VERSION;
+  run.msg.protocol_version = cgnp_WIRE_PROTOCOL_VERSION;
   return run;
 }
 
@@ -309,7 +309,7 @@ TEST_F(WorkerServiceTest, EvaluatesTasksLikeInProcessAndStopsOnSigterm) {
   EXPECT_EQ(status.threads, 2);
   EXPECT_EQ(status.capacity, 64);   // 32 x threads
   EXPECT_EQ(status.build_fingerprint, kBuildFingerprint);
-  EXPECT_EQ(status.protocol_version, cgnp_PROTOCOL_VERSION);
+  EXPECT_EQ(status.protocol_version, cgnp_WIRE_PROTOCOL_VERSION);
   EXPECT_EQ(status.in_hand, 0);
 
   // Tasks: three valid genomes, the wrong length, NaN, a value outside its allele set.

@@ -137,7 +137,7 @@ WorkerService::WorkerService(WorkerOptions options, std::shared_ptr<spdlog::logg
       log_(log ? std::move(log)
                : std::make_shared<spdlog::logger>("cgnp-worker", std::make_shared<spdlog::sinks::stderr_color_sink_mt>())),
       host_(HostName()),
-      protocol_version_(cgnp_PROTOCOL_VERSION),
+      protocol_version_(cgnp_WIRE_PROTOCOL_VERSION),
       evaluator_(evaluator ? std::move(evaluator) : std::make_shared<RunTaskEvaluator>()),
       runs_(options_.fingerprint, protocol_version_),
       outbox_(options_.worker_id),
