@@ -49,6 +49,7 @@ endif()
 add_subdirectory(common)
 add_subdirectory(worker)
 add_subdirectory(coordinator)
+add_subdirectory(tools/fastdds_monitor)   # only where Fast DDS is installed
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()

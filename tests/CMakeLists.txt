@@ -151,15 +151,22 @@ add_executable(cgnp_integration_tests
   integration/capture_test.cc
   integration/container_test.cc
   integration/dashboard_test.cc
+  integration/fastdds_monitor_test.cc
 )
 target_link_libraries(cgnp_integration_tests PRIVATE cgnp_dds cgnp cgnp_test_support PkgConfig::HTTPLIB GTest::gtest_main)
+# The Fast DDS monitor (tools/fastdds_monitor), "" where Fast DDS is not installed.
+get_property(fastdds_monitor GLOBAL PROPERTY CGNP_FASTDDS_MONITOR)
 target_compile_definitions(cgnp_integration_tests PRIVATE
   CGNP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CGNP_WORKER_BIN="$<TARGET_FILE:cgnp-worker>"
-  CGNP_COORDINATOR_BIN="$<TARGET_FILE:cgnp-coordinator>")
+  CGNP_COORDINATOR_BIN="$<TARGET_FILE:cgnp-coordinator>"
+  CGNP_FASTDDS_MONITOR_BIN="${fastdds_monitor}")
 add_dependencies(cgnp_integration_tests cgnp-worker cgnp-coordinator)
+if(fastdds_monitor)
+  add_dependencies(cgnp_integration_tests cgnp-fastdds-monitor)
+endif()
 # Skipped, and shown as skipped, where a test's optional tool is missing (the dashboard's
-# browser test without Debian's chromium).
+# browser test without Debian's chromium, the Fast DDS monitor without Fast DDS).
 gtest_discover_tests(cgnp_integration_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS integration TIMEOUT 240 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 

@@ -148,19 +148,25 @@ dds::RunDefinitionMsg PublishedRun(int domain, std::chrono::seconds timeout) {
   return run;
 }
 
-nlohmann::json LatestProgress(const std::string& monitor_log) {
+std::vector<nlohmann::json> EveryProgress(const std::string& monitor_log) {
   const std::string text = ReadText(monitor_log);
   // Every list starts with a line "[" (the monitor prints an element a line); the last one
   // may still be being written, and then does not parse.
   std::vector<size_t> starts;
   if (text.rfind("[\n", 0) == 0) starts.push_back(0);
   for (size_t at = text.find("\n[\n"); at != std::string::npos; at = text.find("\n[\n", at + 1)) starts.push_back(at + 1);
-  for (size_t i = starts.size(); i-- > 0;) {
+  std::vector<nlohmann::json> records;
+  for (size_t i = 0; i < starts.size(); ++i) {
     const size_t end = i + 1 < starts.size() ? starts[i + 1] : text.size();
     const nlohmann::json runs = nlohmann::json::parse(text.substr(starts[i], end - starts[i]), nullptr, false);
-    if (!runs.is_discarded() && runs.is_array() && !runs.empty() && runs[0].is_object()) return runs[0];
+    if (!runs.is_discarded() && runs.is_array() && !runs.empty() && runs[0].is_object()) records.push_back(runs[0]);
   }
-  return nlohmann::json::object();
+  return records;
+}
+
+nlohmann::json LatestProgress(const std::string& monitor_log) {
+  const std::vector<nlohmann::json> records = EveryProgress(monitor_log);
+  return records.empty() ? nlohmann::json::object() : records.back();
 }
 
 void ExpectSameOutputs(const RunOutputs& a, const RunOutputs& b) {

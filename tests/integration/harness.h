@@ -89,10 +89,12 @@ nlohmann::json Summary(const std::string& out);
 // empty if none came.
 dds::RunDefinitionMsg PublishedRun(int domain, std::chrono::seconds timeout);
 
-// The progress record of a run (its fields as `monitor --json` names them) that the
-// following `cgnp-coordinator monitor --json` writing into `monitor_log` printed last: it
-// prints every run it sees as a JSON list each time one changes. An empty object before
-// its first list; with several runs, the first.
+// The progress records of a run (their fields as `monitor --json` names them) that the
+// following `cgnp-coordinator monitor --json` writing into `monitor_log` printed, in order:
+// it prints every run it sees as a JSON list each time one changes; each list gives the
+// record of its first run. A list still being written is left out.
+std::vector<nlohmann::json> EveryProgress(const std::string& monitor_log);
+// The last of them: an empty object before the first list.
 nlohmann::json LatestProgress(const std::string& monitor_log);
 
 // A DDS domain of the running test's own: 100 + the test's index among every test of this
