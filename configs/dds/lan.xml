@@ -24,5 +24,10 @@
       <SPDPInterval>1 s</SPDPInterval>
       <LeaseDuration>3 s</LeaseDuration>
     </Discovery>
+    <!-- Key hashes in every sample of a keyed topic, discovery's disposes included: without
+         them Fast DDS 2.x does not act on the disposes a process sends as it deletes its
+         writers, so a cleanly stopped worker or coordinator stays matched there until its
+         lease ends (3.2 s measured) rather than 0.2 s (README "Watching a run"). -->
+    <Internal><GenerateKeyhash>true</GenerateKeyhash></Internal>
   </Domain>
 </CycloneDDS>
