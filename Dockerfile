@@ -1,6 +1,7 @@
 # One image with both programs: a worker by default, the coordinator on request
 # (README, "Scale out"). Built from Debian bookworm with the very package list and setup
-# code the scripts use (scripts/packages.txt, scripts/lib/setup.sh), so they cannot drift.
+# code the scripts use (scripts/packages.txt, its build and runtime sections, and
+# scripts/lib/setup.sh), so they cannot drift.
 #
 #   docker build -t cgnp .
 #   docker run --rm --network host -e CGNP_DDS_ADDRESS=10.0.0.12 -e CGNP_DDS_PEER=10.0.0.10 cgnp
@@ -14,7 +15,7 @@ FROM debian:bookworm
 COPY . /src
 # `cmake --install` puts the programs and the entry point in /usr/bin and the configs in
 # /usr/share/cgnp, where the programs and the entry point look for them.
-RUN bash -c 'source /src/scripts/lib/setup.sh && cgnp_ensure_packages && cgnp_build /src/build -DBUILD_TESTING=OFF' \
+RUN bash -c 'source /src/scripts/lib/setup.sh && cgnp_ensure_packages build runtime && cgnp_build /src/build -DBUILD_TESTING=OFF' \
  && cmake --install /src/build --prefix /usr \
  && rm -rf /src/build && rm -rf /var/lib/apt/lists/*
 ENTRYPOINT ["/usr/bin/cgnp-entrypoint"]

@@ -3,21 +3,34 @@
 
 CGNP_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 
-# Prints the packages of scripts/packages.txt that dpkg does not report installed.
-cgnp_missing_packages() {
-  local pkg
-  while read -r pkg; do
-    case "$pkg" in ''|'#'*) continue ;; esac
-    dpkg-query -W -f='${Status}\n' "$pkg" 2>/dev/null | grep -q '^install ok installed$' \
-      || printf '%s\n' "$pkg"
+# cgnp_packages [SECTION...]: the packages of those sections of scripts/packages.txt
+# (build, test, runtime; every section when none is named), one a line.
+cgnp_packages() {
+  local line section="" wanted=" $* "
+  while read -r line; do
+    case "$line" in
+      ''|'#'*) continue ;;
+      '['*']') section=${line#[}; section=${section%]} ;;
+      *) if [ $# = 0 ] || [[ "$wanted" == *" $section "* ]]; then printf '%s\n' "$line"; fi ;;
+    esac
   done < "$CGNP_ROOT/scripts/packages.txt"
 }
 
-# Installs what is missing (root: one apt-get update, then apt-get install, never prompting);
-# otherwise prints the exact command to run and fails.
+# cgnp_missing_packages [SECTION...]: those of cgnp_packages that dpkg does not report installed.
+cgnp_missing_packages() {
+  local pkg
+  for pkg in $(cgnp_packages "$@"); do
+    dpkg-query -W -f='${Status}\n' "$pkg" 2>/dev/null | grep -q '^install ok installed$' \
+      || printf '%s\n' "$pkg"
+  done
+}
+
+# cgnp_ensure_packages [SECTION...]: installs what is missing of those sections (every
+# section when none is named; root: one apt-get update, then apt-get install, never
+# prompting); otherwise prints the exact command to run and fails.
 cgnp_ensure_packages() {
   local missing
-  missing=$(cgnp_missing_packages | tr '\n' ' ')
+  missing=$(cgnp_missing_packages "$@" | tr '\n' ' ')
   [ -z "${missing// /}" ] && return 0
   local cmd="apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends $missing"
   if [ "$(id -u)" != 0 ]; then
