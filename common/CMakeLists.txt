@@ -5,17 +5,38 @@ protobuf_generate(TARGET cgnp_proto IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR}
 target_include_directories(cgnp_proto PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(cgnp_proto PUBLIC protobuf::libprotobuf)
 
-# The build fingerprint workers advertise (common/util/build_info.h.in).
-execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} rev-parse --short=12 HEAD
-                OUTPUT_VARIABLE CGNP_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT CGNP_GIT_COMMIT)
-  set(CGNP_GIT_COMMIT "unknown-commit")
+# The build fingerprint workers advertise (common/util/build_info.h.in), computed at build
+# time by cmake/build_fingerprint.cmake on every build: a hash of the evaluator's sources, the
+# toolchain and the build type; the commit beside it, for information. TOOLCHAIN is shown in
+# the fingerprint, FLAGS only hashed.
+set(cgnp_config_flags "")
+if(CMAKE_BUILD_TYPE)
+  string(TOUPPER "${CMAKE_BUILD_TYPE}" cgnp_build_type)
+  set(cgnp_config_flags "${CMAKE_CXX_FLAGS_${cgnp_build_type}}")
 endif()
-set(CGNP_SANITIZE_TAG "")
+get_directory_property(cgnp_compile_options COMPILE_OPTIONS)
+string(REPLACE ";" " " cgnp_compile_options "${cgnp_compile_options}")
+# Debian's fuzzylite.pc states no version: the shared library's file name does.
+set(cgnp_fuzzylite_version "${FUZZYLITE_VERSION}")
+if(NOT cgnp_fuzzylite_version)
+  find_library(cgnp_fuzzylite_library fuzzylite)
+  get_filename_component(cgnp_fuzzylite_file "${cgnp_fuzzylite_library}" REALPATH)
+  string(REGEX REPLACE "^.*\\.so\\.?" "" cgnp_fuzzylite_version "${cgnp_fuzzylite_file}")
+endif()
+set(cgnp_toolchain "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_BUILD_TYPE} / box2d ${box2d_VERSION} / protobuf ${Protobuf_VERSION} / fuzzylite ${cgnp_fuzzylite_version} / ${CMAKE_SYSTEM_PROCESSOR}")
 if(CGNP_SANITIZE)
-  set(CGNP_SANITIZE_TAG " / sanitized")
+  string(APPEND cgnp_toolchain " / sanitized")
 endif()
-configure_file(util/build_info.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/util/build_info.h @ONLY)
+set(cgnp_build_info ${CMAKE_CURRENT_BINARY_DIR}/generated/util/build_info.h)
+add_custom_target(cgnp_build_info ALL
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DPROJECT_VERSION=${PROJECT_VERSION}
+          -DTEMPLATE=${CMAKE_CURRENT_SOURCE_DIR}/util/build_info.h.in -DOUTPUT=${cgnp_build_info}
+          "-DTOOLCHAIN=${cgnp_toolchain}"
+          "-DFLAGS=${CMAKE_CXX_FLAGS} ${cgnp_config_flags} ${cgnp_compile_options} C++${CMAKE_CXX_STANDARD}"
+          -P ${PROJECT_SOURCE_DIR}/cmake/build_fingerprint.cmake
+  BYPRODUCTS ${cgnp_build_info}
+  COMMENT "Build fingerprint"
+  VERBATIM)
 
 # Small utilities with no project dependencies.
 add_library(cgnp_util STATIC
@@ -35,6 +56,7 @@ add_library(cgnp_util STATIC
 )
 target_include_directories(cgnp_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(cgnp_util PUBLIC protobuf::libprotobuf Threads::Threads nlohmann_json::nlohmann_json)
+add_dependencies(cgnp_util cgnp_build_info)
 
 # The CGNP library: nodes, execution, genome, files. No Box2D, no DDS.
 add_library(cgnp STATIC

@@ -67,8 +67,8 @@ DdsDispatcher::DdsDispatcher(dds_entity_t participant, const pb::RunDefinition& 
   dds::Check(dds_waitset_attach(waitset_.get(), result_condition_.get(), 0), "attaching");
   dds::Check(dds_waitset_attach(waitset_.get(), status_condition_.get(), 0), "attaching");
   PublishRunDefinition();
-  spdlog::info("run {} published (definition {}, fingerprint \"{}\") by participant {}", run_id_, Hex64(content_hash_),
-               kBuildFingerprint, dds::GuidHex(own_guid_));
+  spdlog::info("run {} published (definition {}, fingerprint \"{}\", commit {}) by participant {}", run_id_,
+               Hex64(content_hash_), kBuildFingerprint, kBuildCommit, dds::GuidHex(own_guid_));
 }
 
 DdsDispatcher::~DdsDispatcher() {

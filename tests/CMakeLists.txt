@@ -197,6 +197,11 @@ add_test(NAME FastddsgenAcceptsTheIdl
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/idl/fastddsgen_test.sh ${PROJECT_SOURCE_DIR}/idl/cgnp.idl)
 set_tests_properties(FastddsgenAcceptsTheIdl PROPERTIES TIMEOUT 120 LABELS integration SKIP_RETURN_CODE 77)
 
+# The build fingerprint (cmake/build_fingerprint.cmake) on copies of the sources: kept by a
+# docs-only change, changed by the evaluator's sources, the build type and the flags.
+add_test(NAME BuildFingerprint COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cmake/fingerprint_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(BuildFingerprint PROPERTIES TIMEOUT 120 LABELS integration)
+
 # The whole pipeline (scripts/train.sh) with the tiny presets, over DDS on domain 232.
 add_test(NAME TinyPipeline COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/tiny_pipeline_test.sh
          $<TARGET_FILE_DIR:cgnp-coordinator> 232)

@@ -146,7 +146,7 @@ WorkerService::WorkerService(WorkerOptions options, std::shared_ptr<spdlog::logg
   log_->info("{}", dds_config_);
   log_->info("worker {} on {} (pid {}), domain {}, {} threads, capacity {} tasks per run", options_.worker_id,
              host_, ::getpid(), options_.domain, options_.threads, capacity());
-  log_->info("build {}, protocol {}", options_.fingerprint, protocol_version_);
+  log_->info("build {} (commit {}), protocol {}", options_.fingerprint, kBuildCommit, protocol_version_);
 
   using dds::TopicKind;
   participant_ = dds::CreateParticipant(options_.domain);
