@@ -143,8 +143,10 @@ TEST(FastDdsMonitorTest, SeesTheRunAsMonitorDoesAndDeparturesWithinASecond) {
   const Clock::time_point coordinator_exit = Clock::now();
   const std::string run_id = LatestProgress(cyclone_log).value("run_id", "");
   ASSERT_FALSE(run_id.empty()) << ReadText(cyclone_log);
+  // The coordinator's run ends as it deletes its writer, which Fast DDS 2.9 shows only as the
+  // writer unmatched (no sample); a worker disposes its status (a sample without data).
   const double run_gone_s =
-      SecondsUntil(coordinator_exit, [&] { return Gone(early_log, "cgnp_progress", "run_id", run_id); }, seconds(10));
+      SecondsUntil(coordinator_exit, [&] { return MatchedWriters(early_log, "cgnp_progress") == 0; }, seconds(10));
 
   // Each worker, as the Fast DDS monitors saw it: its own pid, threads and build, and its
   // latest status at once for the monitor that joined late.
@@ -190,7 +192,7 @@ TEST(FastDdsMonitorTest, SeesTheRunAsMonitorDoesAndDeparturesWithinASecond) {
     EXPECT_EQ(p->Wait(seconds(30)), 0);
   }
 
-  std::cout << "Fast DDS saw: the coordinator's run gone " << run_gone_s << " s after it exited; a stopped worker's "
+  std::cout << "Fast DDS saw: the coordinator's writer unmatched " << run_gone_s << " s after it exited; a stopped worker's "
             << "status disposed " << disposed_s << " s and its writers unmatched " << unmatched_s
             << " s after SIGTERM\n";
   RecordProperty("run_gone_s", std::to_string(run_gone_s));
