@@ -107,7 +107,9 @@ size_t ExpectSameRecords(const std::vector<nlohmann::json>& seen, const std::vec
       break;
     }
   }
-  if (!seen.empty() && !printed.empty()) EXPECT_EQ(seen.back(), printed.back()) << who;
+  if (!seen.empty() && !printed.empty()) {
+    EXPECT_EQ(seen.back(), printed.back()) << who;
+  }
   return compared;
 }
 
