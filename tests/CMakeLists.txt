@@ -151,15 +151,22 @@ add_executable(cgnp_integration_tests
   integration/capture_test.cc
   integration/container_test.cc
   integration/dashboard_test.cc
+  integration/fastdds_monitor_test.cc
 )
 target_link_libraries(cgnp_integration_tests PRIVATE cgnp_dds cgnp cgnp_test_support PkgConfig::HTTPLIB GTest::gtest_main)
+# The Fast DDS monitor (tools/fastdds_monitor), "" where Fast DDS is not installed.
+get_property(fastdds_monitor GLOBAL PROPERTY CGNP_FASTDDS_MONITOR)
 target_compile_definitions(cgnp_integration_tests PRIVATE
   CGNP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CGNP_WORKER_BIN="$<TARGET_FILE:cgnp-worker>"
-  CGNP_COORDINATOR_BIN="$<TARGET_FILE:cgnp-coordinator>")
+  CGNP_COORDINATOR_BIN="$<TARGET_FILE:cgnp-coordinator>"
+  CGNP_FASTDDS_MONITOR_BIN="${fastdds_monitor}")
 add_dependencies(cgnp_integration_tests cgnp-worker cgnp-coordinator)
+if(fastdds_monitor)
+  add_dependencies(cgnp_integration_tests cgnp-fastdds-monitor)
+endif()
 # Skipped, and shown as skipped, where a test's optional tool is missing (the dashboard's
-# browser test without Debian's chromium).
+# browser test without Debian's chromium, the Fast DDS monitor without Fast DDS).
 gtest_discover_tests(cgnp_integration_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS integration TIMEOUT 240 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 
@@ -183,6 +190,17 @@ target_compile_definitions(cgnp_hosts_tests PRIVATE
 add_dependencies(cgnp_hosts_tests cgnp-worker cgnp-coordinator)
 gtest_discover_tests(cgnp_hosts_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS integration TIMEOUT 300 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+
+# fastddsgen (Fast DDS's IDL compiler) accepts idl/cgnp.idl as it is, without -cs; skipped,
+# and shown as skipped, where it is not installed. (idlc compiles the IDL in every build.)
+add_test(NAME FastddsgenAcceptsTheIdl
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/idl/fastddsgen_test.sh ${PROJECT_SOURCE_DIR}/idl/cgnp.idl)
+set_tests_properties(FastddsgenAcceptsTheIdl PROPERTIES TIMEOUT 120 LABELS integration SKIP_RETURN_CODE 77)
+
+# The build fingerprint (cmake/build_fingerprint.cmake) on copies of the sources: kept by a
+# docs-only change, changed by the evaluator's sources, the build type and the flags.
+add_test(NAME BuildFingerprint COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cmake/fingerprint_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(BuildFingerprint PROPERTIES TIMEOUT 120 LABELS integration)
 
 # The whole pipeline (scripts/train.sh) with the tiny presets, over DDS on domain 232.
 add_test(NAME TinyPipeline COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/tiny_pipeline_test.sh
