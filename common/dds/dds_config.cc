@@ -67,6 +67,16 @@ void CheckDdsConfigFile(const std::string& path) {
 
 std::string DdsConfigFromFlag() { return g_flag_config; }
 
+std::string LimitSampleSize(std::size_t bytes) {
+  const char* uri = std::getenv("CYCLONEDDS_URI");
+  const std::string limit = "<CycloneDDS><Domain id=\"any\"><Internal><MaxSampleSize>" + std::to_string(bytes) +
+                            " B</MaxSampleSize></Internal></Domain></CycloneDDS>";
+  const std::string current = uri ? uri : "";
+  if (current.find(limit) == std::string::npos)   // once per process, however many services
+    ::setenv("CYCLONEDDS_URI", (current.empty() ? limit : current + "," + limit).c_str(), 1);
+  return "DDS samples larger than " + std::to_string(bytes) + " bytes are dropped (Internal/MaxSampleSize)";
+}
+
 std::string SelectDdsConfig(const std::string& flag_path) {
   if (!flag_path.empty()) {
     CheckDdsConfigFile(flag_path);

@@ -1,6 +1,7 @@
 #ifndef CGNP_DDS_DDS_CONFIG_H_
 #define CGNP_DDS_DDS_CONFIG_H_
 
+#include <cstddef>
 #include <string>
 
 namespace cgnp::dds {
@@ -23,6 +24,15 @@ std::string SelectDdsConfig(const std::string& flag_path);
 // Cyclone itself refuses in a well-formed file surfaces when the participant is created
 // (CreateParticipant, dds/topics.h), as an InputError naming the file too.
 void CheckDdsConfigFile(const std::string& path);
+
+// Makes every participant this process creates from now on drop samples whose serialised
+// size exceeds `bytes`, in either direction (Cyclone's Internal/MaxSampleSize): appends the
+// setting to CYCLONEDDS_URI as an XML fragment, after whatever config was selected, so it
+// holds under any config (later sources win in Cyclone's merge). A larger sample is dropped
+// when its first fragment arrives, with a Cyclone warning, before any of it is stored.
+// Call after SelectDdsConfig and before the first participant (the domain takes its config
+// then). Returns a line for the log.
+std::string LimitSampleSize(std::size_t bytes);
 
 // The file SelectDdsConfig took from --dds-config, absolute; empty when the config came
 // from elsewhere (CYCLONEDDS_URI, the loopback default) or none was selected yet.

@@ -48,7 +48,9 @@ cgnp_WorkerStatus ToIdl(const WorkerStatusMsg& m) {
                            .in_hand = m.in_hand,
                            .tasks_done = m.tasks_done,
                            .build_fingerprint = Str(m.build_fingerprint),
-                           .protocol_version = m.protocol_version};
+                           .protocol_version = m.protocol_version,
+                           .samples_dropped = m.samples_dropped,
+                           .drops = Str(m.drops)};
 }
 
 cgnp_Progress ToIdl(const Progress& m) {
@@ -65,7 +67,8 @@ cgnp_Progress ToIdl(const Progress& m) {
                        .elapsed_s = m.elapsed_s,
                        .eta_s = m.eta_s,
                        .message = Str(m.message),
-                       .samples_dropped = m.samples_dropped};
+                       .samples_dropped = m.samples_dropped,
+                       .worker_samples_dropped = m.worker_samples_dropped};
 }
 
 IdlTaskBatch::IdlTaskBatch(const TaskBatchMsg& msg) : tasks_(msg.tasks.size()) {
@@ -144,6 +147,8 @@ WorkerStatusMsg FromIdl(const cgnp_WorkerStatus& s, const dds_sample_info_t& inf
     m.tasks_done = s.tasks_done;
     m.build_fingerprint = Text(s.build_fingerprint);
     m.protocol_version = s.protocol_version;
+    m.samples_dropped = s.samples_dropped;
+    m.drops = Text(s.drops);
   }
   return m;
 }
@@ -167,6 +172,7 @@ Progress FromIdl(const cgnp_Progress& s, const dds_sample_info_t& info) {
     m.eta_s = s.eta_s;
     m.message = Text(s.message);
     m.samples_dropped = s.samples_dropped;
+    m.worker_samples_dropped = s.worker_samples_dropped;
   }
   return m;
 }

@@ -88,6 +88,8 @@ struct WorkerStatusMsg {
   int protocol_version = 0;
   bool alive = true;
   dds_instance_handle_t publication_handle = 0;   // of the writer that sent it (sample info)
+  std::uint64_t samples_dropped = 0;   // stray or hostile samples it dropped so far
+  std::string drops = {};              // those by reason, "kind N, kind N"
 
   bool operator==(const WorkerStatusMsg&) const = default;
 };

@@ -34,6 +34,10 @@ struct Progress {
   // Read off the topic only (never sent): false once the run's writer disposed it or is
   // gone; the record then carries only its run_id.
   bool alive = true;
+  // The sum of the samples_dropped its live workers advertise (WorkerStatus): what the
+  // workers themselves dropped (task batches beyond their bounds, other participants'
+  // definitions and batches). Set by the DDS publisher.
+  std::uint64_t worker_samples_dropped = 0;
 
   bool operator==(const Progress&) const = default;
 };

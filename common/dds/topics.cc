@@ -1,5 +1,6 @@
 #include "dds/topics.h"
 
+#include <algorithm>
 #include <memory>
 
 #include "cgnp.h"
@@ -49,6 +50,13 @@ Qos QosFor(TopicKind kind) {
   return qos;
 }
 
+// Bounds the samples of a reader: in all, and per instance (at least `depth`, which the
+// history keeps of each).
+void LimitSamples(dds_qos_t* qos, int max_samples, int depth) {
+  if (max_samples <= 0) return;
+  dds_qset_resource_limits(qos, max_samples, DDS_LENGTH_UNLIMITED, depth > 0 ? std::min(depth, max_samples) : max_samples);
+}
+
 }  // namespace
 
 const char* TopicName(TopicKind kind) {
@@ -76,15 +84,18 @@ Entity CreateTopic(dds_entity_t participant, TopicKind kind) {
                       TopicName(kind)));
 }
 
-Entity CreateReader(dds_entity_t participant, dds_entity_t topic, TopicKind kind, const std::string& partition) {
+Entity CreateReader(dds_entity_t participant, dds_entity_t topic, TopicKind kind, const std::string& partition,
+                    int max_samples) {
   const Qos qos = QosFor(kind);
   if (!partition.empty()) dds_qset_partition1(qos.get(), partition.c_str());
+  LimitSamples(qos.get(), max_samples, kind == TopicKind::kTasks || kind == TopicKind::kResults ? 0 : 1);
   return Entity(Check(dds_create_reader(participant, topic, qos.get(), nullptr), "creating a reader"));
 }
 
-Entity CreateDeepReader(dds_entity_t participant, dds_entity_t topic, TopicKind kind, int depth) {
+Entity CreateDeepReader(dds_entity_t participant, dds_entity_t topic, TopicKind kind, int depth, int max_samples) {
   const Qos qos = QosFor(kind);
   dds_qset_history(qos.get(), DDS_HISTORY_KEEP_LAST, depth);
+  LimitSamples(qos.get(), max_samples, depth);
   return Entity(Check(dds_create_reader(participant, topic, qos.get(), nullptr), "creating a reader"));
 }
 

@@ -19,12 +19,16 @@ Entity CreateParticipant(int domain);
 // The topic, and readers and writers with the topic's QoS, in the default partition or in
 // `partition`.
 Entity CreateTopic(dds_entity_t participant, TopicKind kind);
-Entity CreateReader(dds_entity_t participant, dds_entity_t topic, TopicKind kind, const std::string& partition = "");
+// `max_samples` > 0 bounds the samples the reader holds before they are taken (resource
+// limits): a reliable writer's samples beyond it wait with their writer and are sent again
+// later, so a flood cannot make the reader grow (dds/sample_limits.h).
+Entity CreateReader(dds_entity_t participant, dds_entity_t topic, TopicKind kind, const std::string& partition = "",
+                    int max_samples = 0);
 Entity CreateWriter(dds_entity_t participant, dds_entity_t topic, TopicKind kind, const std::string& partition = "");
 // A reader of a state topic that keeps the last `depth` samples of each instance rather than
 // one: several writers may write one key (a record forged under a real run's id), and each
-// one's sample must survive until it is taken.
-Entity CreateDeepReader(dds_entity_t participant, dds_entity_t topic, TopicKind kind, int depth);
+// one's sample must survive until it is taken. `max_samples` as for CreateReader.
+Entity CreateDeepReader(dds_entity_t participant, dds_entity_t topic, TopicKind kind, int depth, int max_samples = 0);
 
 // The partition of worker `worker_id`'s tasks: the coordinator writes each worker's tasks
 // there, so that a batch travels to its worker only, not to every worker on the domain.

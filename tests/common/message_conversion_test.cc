@@ -43,7 +43,7 @@ TEST(MessageConversionTest, ResultBatchRoundTripsAndTakesItsWriterFromTheSampleI
 }
 
 TEST(MessageConversionTest, WorkerStatusRoundTrips) {
-  WorkerStatusMsg m{"worker:1", "host", 1234, 4, 128, 17, 100000000000ull, "build x", 2, true, 42};
+  WorkerStatusMsg m{"worker:1", "host", 1234, 4, 128, 17, 100000000000ull, "build x", 2, true, 42, 7, "excess 7"};
   EXPECT_EQ(FromIdl(ToIdl(m), Info()), m);
 }
 
@@ -62,7 +62,8 @@ TEST(MessageConversionTest, ProgressRoundTrips) {
                    .eta_s = -1,
                    .message = "ok",
                    .samples_dropped = 5,
-                   .publication_handle = 42};
+                   .publication_handle = 42,
+                   .worker_samples_dropped = 6};
   EXPECT_EQ(FromIdl(ToIdl(m), Info()), m);
 }
 

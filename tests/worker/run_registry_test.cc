@@ -158,5 +158,25 @@ TEST(RunRegistryTest, OnlyThePublishersDisposeForgetsTheRun) {
   EXPECT_NE(change.forgotten, nullptr) << "its queued tasks are dropped";
 }
 
+TEST(RunRegistryTest, BeyondItsRunsANewRunIsDroppedAndCountedAndNoKnownRunIsDisplaced) {
+  RunRegistry runs = Registry();
+  for (size_t i = 0; i < RunRegistry::kMaxRuns; ++i) {
+    dds::RunDefinitionMsg garbage = testing_run::DefinitionMsg("r" + std::to_string(i));
+    garbage.definition = "\xff\xff\xff";   // rejected runs take a place too
+    garbage.content_hash = Fnv1a64(garbage.definition);
+    ASSERT_EQ(runs.Apply(garbage).kind, Change::kRejected);
+  }
+  const Change full = runs.Apply(testing_run::DefinitionMsg("late"));
+  EXPECT_EQ(full.kind, Change::kFull);
+  EXPECT_NE(full.text.find("knows 64 runs already"), std::string::npos) << full.text;
+  EXPECT_EQ(runs.full_definitions(), 1u);
+  EXPECT_EQ(runs.Find("late", testing_run::DefinitionMsg("late").content_hash).kind, Lookup::kUnknown);
+
+  dds::RunDefinitionMsg gone = testing_run::DefinitionMsg("r0");
+  gone.alive = false;
+  ASSERT_EQ(runs.Apply(gone).kind, Change::kForgotten);
+  EXPECT_EQ(runs.Apply(testing_run::DefinitionMsg("late")).kind, Change::kLearned) << "room once a run ended";
+}
+
 }  // namespace
 }  // namespace cgnp

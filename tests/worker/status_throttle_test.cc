@@ -45,5 +45,14 @@ TEST(StatusThrottleTest, ATinyCapacityCountsEveryTask) {
   EXPECT_TRUE(throttle.Due(2, kT0 + 100ms));
 }
 
+TEST(StatusThrottleTest, SamplesDroppedGoOutAfter100Ms) {
+  StatusThrottle throttle(64);
+  throttle.Written(10, kT0, 3);
+  EXPECT_FALSE(throttle.Due(10, kT0 + 100ms, 3)) << "nothing new dropped";
+  EXPECT_FALSE(throttle.Due(10, kT0 + 99ms, 4));
+  EXPECT_TRUE(throttle.Due(10, kT0 + 100ms, 4));
+  EXPECT_EQ(throttle.NextDue(10, 4), kT0 + 100ms);
+}
+
 }  // namespace
 }  // namespace cgnp

@@ -46,5 +46,19 @@ TEST(TaskQueueTest, DroppingARunOrEverythingCountsWhatWasDropped) {
   EXPECT_TRUE(queue.empty());
 }
 
+TEST(TaskQueueTest, CountsTheBytesOfTheGenomesItHolds) {
+  TaskQueue queue;
+  queue.Push("a", {1, Genome(10, 0.0), nullptr});
+  queue.Push("a", {2, Genome(5, 0.0), nullptr});
+  queue.Push("b", {3, Genome(2, 0.0), nullptr});
+  EXPECT_EQ(queue.genome_bytes(), 17 * sizeof(double));
+  EXPECT_EQ(queue.Pop().second.genome.size(), 10u);
+  EXPECT_EQ(queue.genome_bytes(), 7 * sizeof(double));
+  EXPECT_EQ(queue.DropRun("a", nullptr), 1);
+  EXPECT_EQ(queue.genome_bytes(), 2 * sizeof(double));
+  queue.Clear();
+  EXPECT_EQ(queue.genome_bytes(), 0u);
+}
+
 }  // namespace
 }  // namespace cgnp

@@ -86,6 +86,11 @@ RunRegistry::Change RunRegistry::Apply(const dds::RunDefinitionMsg& msg, const s
     ++foreign_;
     return {Change::kForeign, what + ": published by another participant than the run's; dropped", nullptr};
   }
+  if (it == runs_.end() && runs_.size() >= kMaxRuns) {
+    ++full_;
+    return {Change::kFull, what + ": this worker knows " + std::to_string(kMaxRuns) + " runs already; dropped (" +
+                               std::to_string(full_) + " so dropped)", nullptr};
+  }
   if (it != runs_.end() && it->second.publisher == publisher && it->second.content_hash == msg.content_hash) {
     it->second.writer = msg.publication_handle;
     return {};   // the same definition again

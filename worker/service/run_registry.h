@@ -29,12 +29,16 @@ namespace cgnp {
 //   definition does not parse, names another run, or does not build (or has another genome
 //   length than it states), is kept as rejected, with the reason, so its tasks get error
 //   results.
+// - At most kMaxRuns runs are known at once (rejected ones too), so that no flood of
+//   definitions under new run ids can fill the memory: a definition of a run beyond them is
+//   dropped and counted (Change::kFull). Its run is not learned by this worker until it is
+//   published again once others ended; a known run is never displaced.
 class RunRegistry {
  public:
   // What one sample did.
   struct Change {
-    enum Kind { kNone, kForgotten, kLearned, kRejected, kMismatch, kForeign } kind = kNone;
-    // kLearned: "run R (definition H) 'name': N genes"; kRejected, kMismatch, kForeign: why.
+    enum Kind { kNone, kForgotten, kLearned, kRejected, kMismatch, kForeign, kFull } kind = kNone;
+    // kLearned: "run R (definition H) 'name': N genes"; kRejected, kMismatch, kForeign, kFull: why.
     std::string text;
     std::shared_ptr<const RunEvaluator> forgotten;   // kForgotten: its queued tasks are dropped
   };
@@ -48,6 +52,8 @@ class RunRegistry {
   };
   // Whether the writer behind a publication handle is still there (matched).
   using WriterAlive = std::function<bool(dds_instance_handle_t)>;
+
+  static constexpr size_t kMaxRuns = 64;
 
   // `fingerprint` and `protocol_version`: this worker's.
   RunRegistry(std::string fingerprint, int protocol_version);
@@ -64,6 +70,7 @@ class RunRegistry {
 
   std::uint64_t mismatched_definitions() const { return mismatched_; }
   std::uint64_t foreign_definitions() const { return foreign_; }
+  std::uint64_t full_definitions() const { return full_; }
 
  private:
   struct Entry {
@@ -81,7 +88,7 @@ class RunRegistry {
   std::string fingerprint_;
   int protocol_version_;
   std::map<std::string, Entry> runs_;   // by run_id
-  std::uint64_t mismatched_ = 0, foreign_ = 0;
+  std::uint64_t mismatched_ = 0, foreign_ = 0, full_ = 0;
 };
 
 }  // namespace cgnp

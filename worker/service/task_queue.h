@@ -1,6 +1,7 @@
 #ifndef CGNP_WORKER_SERVICE_TASK_QUEUE_H_
 #define CGNP_WORKER_SERVICE_TASK_QUEUE_H_
 
+#include <cstddef>
 #include <cstdint>
 #include <deque>
 #include <map>
@@ -35,11 +36,14 @@ class TaskQueue {
 
   bool empty() const { return queues_.empty(); }
   int size() const { return size_; }
+  // The bytes of the queued jobs' genomes (what the worker's memory bound counts).
+  std::size_t genome_bytes() const { return genome_bytes_; }
 
  private:
   std::map<std::string, std::deque<Job>> queues_;   // no empty queues
   std::string last_run_;                            // the run served last
   int size_ = 0;
+  std::size_t genome_bytes_ = 0;
 };
 
 }  // namespace cgnp

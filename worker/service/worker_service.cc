@@ -15,6 +15,7 @@
 
 #include "cgnp.h"
 #include "dds/dds_config.h"
+#include "dds/sample_limits.h"
 #include "dds/topics.h"
 #include "dds/writer_identity.h"
 #include "service/task_queue.h"
@@ -74,6 +75,7 @@ struct WorkerService::Shared {
   std::condition_variable idle;   // an evaluation finished
   TaskQueue queue;
   int running = 0;
+  std::size_t running_bytes = 0;  // genome bytes of the running tasks
   std::uint64_t taken = 0;        // tasks taken by evaluation threads, ever
   std::uint64_t done = 0;         // results produced (errors included)
   bool stopping = false;          // threads take no more tasks
@@ -108,11 +110,14 @@ struct WorkerService::Shared {
       if (self->stopping) return;
       auto [run_id, job] = self->queue.Pop();
       ++self->running;
+      const std::size_t bytes = job.genome.size() * sizeof(double);
+      self->running_bytes += bytes;
       const std::uint64_t taken = ++self->taken;   // numbered here, so the order is the take order
       lock.unlock();
       dds::ResultMsg result = self->Evaluate(run_id, job, taken);
       lock.lock();
       --self->running;
+      self->running_bytes -= bytes;
       self->PushLocked(run_id, std::move(result));
       self->idle.notify_all();
     }
@@ -144,6 +149,7 @@ WorkerService::WorkerService(WorkerOptions options, std::shared_ptr<spdlog::logg
       throttle_(capacity()) {
   dds_config_ = dds::SelectDdsConfig(options_.dds_config);
   log_->info("{}", dds_config_);
+  log_->info("{}", dds::LimitSampleSize(dds::kMaxSampleBytes));
   log_->info("worker {} on {} (pid {}), domain {}, {} threads, capacity {} tasks per run", options_.worker_id,
              host_, ::getpid(), options_.domain, options_.threads, capacity());
   log_->info("build {}, protocol {}", options_.fingerprint, protocol_version_);
@@ -160,8 +166,10 @@ WorkerService::WorkerService(WorkerOptions options, std::shared_ptr<spdlog::logg
              "setting the task filter");
   // Deep, so that another writer's samples of a run cannot displace its publisher's before
   // they are taken (RunRegistry then drops them).
-  definition_reader_ = dds::CreateDeepReader(p, definition_topic_.get(), TopicKind::kRunDefinition, 16);
-  task_reader_ = dds::CreateReader(p, task_topic_.get(), TopicKind::kTasks, dds::TaskPartition(options_.worker_id));
+  definition_reader_ = dds::CreateDeepReader(p, definition_topic_.get(), TopicKind::kRunDefinition, 16,
+                                             dds::kReaderMaxSamples);
+  task_reader_ = dds::CreateReader(p, task_topic_.get(), TopicKind::kTasks, dds::TaskPartition(options_.worker_id),
+                                   dds::kReaderMaxSamples);
   result_writer_ = dds::CreateWriter(p, result_topic_.get(), TopicKind::kResults);
   status_writer_ = dds::CreateWriter(p, status_topic_.get(), TopicKind::kWorkerStatus);
 
@@ -230,6 +238,11 @@ void WorkerService::LogDrop(const std::string& kind, const std::string& text, Cl
   if (drop_log_.Allow(kind, now)) log_->warn("{}{}", text, drop_log_.Suppressed(kind));
 }
 
+void WorkerService::Dropped(const std::string& kind, const std::string& text, Clock::time_point now) {
+  ++drops_[kind];
+  LogDrop(kind, text, now);
+}
+
 void WorkerService::HandleRunDefinitions() {
   const auto alive = [&](dds_instance_handle_t h) { return dds::WriterMatched(definition_reader_.get(), h); };
   const Clock::time_point now = Clock::now();
@@ -242,10 +255,11 @@ void WorkerService::HandleRunDefinitions() {
       case RunRegistry::Change::kLearned: log_->info("learned {}", change.text); break;
       case RunRegistry::Change::kRejected: LogDrop("rejected", "ignoring " + change.text, now); break;
       case RunRegistry::Change::kMismatch:
-        LogDrop("mismatch", change.text + " (" + std::to_string(runs_.mismatched_definitions()) + " so dropped)", now);
+        Dropped("mismatch", change.text + " (" + std::to_string(runs_.mismatched_definitions()) + " so dropped)", now);
         break;
+      case RunRegistry::Change::kFull: Dropped("too many runs", change.text, now); break;
       case RunRegistry::Change::kForeign:
-        LogDrop("foreign definition",
+        Dropped("foreign definition",
                 change.text + " (" + std::to_string(runs_.foreign_definitions()) + " so dropped)", now);
         break;
       case RunRegistry::Change::kForgotten: Forget(msg.run_id, change); break;
@@ -278,13 +292,31 @@ std::string WorkerService::TaskSender(dds_instance_handle_t publication) {
   return known->second;
 }
 
+std::size_t WorkerService::HeldGenomeBytes() const {
+  std::lock_guard lock(shared_->mutex);
+  return pending_bytes_ + shared_->queue.genome_bytes() + shared_->running_bytes;
+}
+
+namespace {
+
+std::size_t GenomeBytes(const dds::TaskBatchMsg& batch) {
+  std::size_t bytes = 0;
+  for (const dds::TaskMsg& task : batch.tasks) bytes += task.genome.size() * sizeof(double);
+  return bytes;
+}
+
+}  // namespace
+
 bool WorkerService::Acceptable(const dds::TaskBatchMsg& batch, Clock::time_point now) {
   const int n = static_cast<int>(batch.tasks.size());
-  if (n <= capacity() && pending_tasks_ + n <= kPendingCapacities * capacity()) return true;
+  const bool within_memory = HeldGenomeBytes() + GenomeBytes(batch) <= dds::kMaxHeldGenomeBytes;
+  if (n <= capacity() && pending_tasks_ + n <= kPendingCapacities * capacity() && within_memory) return true;
   excess_tasks_ += batch.tasks.size();
-  LogDrop("excess", "dropped a batch of " + std::to_string(n) + " tasks of run " + batch.run_id +
-                        ": beyond the capacity " + std::to_string(capacity()) + " (" + std::to_string(excess_tasks_) +
-                        " tasks so dropped)", now);
+  Dropped("excess", "dropped a batch of " + std::to_string(n) + " tasks of run " + batch.run_id + ": beyond " +
+                        (within_memory ? "the capacity " + std::to_string(capacity())
+                                       : "the " + std::to_string(dds::kMaxHeldGenomeBytes >> 20) +
+                                             " MiB of genomes a worker holds") +
+                        " (" + std::to_string(excess_tasks_) + " tasks so dropped)", now);
   return false;
 }
 
@@ -297,6 +329,7 @@ void WorkerService::HandleTasks() {
     std::string sender = TaskSender(batch.publication_handle);
     if (!Dispatch(batch, sender, false)) {
       pending_tasks_ += static_cast<int>(batch.tasks.size());
+      pending_bytes_ += GenomeBytes(batch);
       pending_.push_back(Pending{std::move(batch), std::move(sender), now + kDefinitionWait});
     }
   }
@@ -307,6 +340,7 @@ void WorkerService::ResolvePending(Clock::time_point now) {
     if (it->sender.empty()) it->sender = TaskSender(it->batch.publication_handle);
     if (Dispatch(it->batch, it->sender, now >= it->deadline)) {
       pending_tasks_ -= static_cast<int>(it->batch.tasks.size());
+      pending_bytes_ -= GenomeBytes(it->batch);
       it = pending_.erase(it);
     } else {
       ++it;
@@ -319,7 +353,7 @@ bool WorkerService::Dispatch(const dds::TaskBatchMsg& batch, const std::string& 
   if (run.kind == RunRegistry::Lookup::kForeign) {
     // Answering would make the run's coordinator count an error of this worker's.
     foreign_tasks_ += batch.tasks.size();
-    LogDrop("foreign tasks", "dropped " + std::to_string(batch.tasks.size()) + " tasks: " + run.error +
+    Dropped("foreign tasks", "dropped " + std::to_string(batch.tasks.size()) + " tasks: " + run.error +
                                  " (" + std::to_string(foreign_tasks_) + " tasks so dropped)", Clock::now());
     return true;
   }
@@ -382,9 +416,16 @@ int WorkerService::InHand() const {
   return pending_tasks_ + shared_->queue.size() + shared_->running;
 }
 
+std::uint64_t WorkerService::SamplesDropped() const {
+  std::uint64_t n = 0;
+  for (const auto& [kind, count] : drops_) n += count;
+  return n;
+}
+
 void WorkerService::MaybeWriteStatus(Clock::time_point now, bool force) {
   const int in_hand = InHand();
-  if (!force && !throttle_.Due(in_hand, now)) return;
+  const std::uint64_t dropped = SamplesDropped();
+  if (!force && !throttle_.Due(in_hand, now, dropped)) return;
   dds::WorkerStatusMsg status;
   status.worker_id = options_.worker_id;
   status.host = host_;
@@ -398,17 +439,20 @@ void WorkerService::MaybeWriteStatus(Clock::time_point now, bool force) {
   }
   status.build_fingerprint = options_.fingerprint;
   status.protocol_version = protocol_version_;
+  status.samples_dropped = dropped;
+  for (const auto& [kind, count] : drops_)
+    status.drops += (status.drops.empty() ? "" : ", ") + kind + " " + std::to_string(count);
   try {
     dds::Write(status_writer_.get(), status);
   } catch (const std::exception& e) {
     log_->error("writing the worker status: {}", e.what());
   }
   last_status_ = status;
-  throttle_.Written(in_hand, now);
+  throttle_.Written(in_hand, now, dropped);
 }
 
 Clock::time_point WorkerService::NextWakeUp(Clock::time_point now) const {
-  Clock::time_point wake = throttle_.NextDue(InHand());
+  Clock::time_point wake = throttle_.NextDue(InHand(), SamplesDropped());
   for (const Pending& p : pending_) wake = std::min(wake, p.deadline);
   if (!outbox_.empty()) wake = std::min(wake, outbox_.drop_time());
   return std::max(wake, now);

@@ -3,6 +3,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstddef>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -56,7 +57,14 @@ std::string DefaultWorkerId();
 //   2 s. `capacity` (32 x threads unless set; the coordinator sends fewer when evaluations are slow) is the number of tasks the coordinator should give it PER
 //   RUN at once (enough to keep every thread busy while results travel back); `in_hand`
 //   counts the tasks it holds over all runs (waiting for a definition, queued or running).
-//   The instance is disposed when the service stops.
+//   The instance is disposed when the service stops. It carries the samples dropped so far
+//   (samples_dropped, and by kind in `drops`), as the status's heartbeat finds them.
+// - Stays under 512 MB whatever it is sent (dds/sample_limits.h): samples larger than
+//   dds::kMaxSampleBytes are dropped by Cyclone before they are stored (Internal/MaxSampleSize,
+//   set for this process whatever the config), its readers hold at most
+//   dds::kReaderMaxSamples samples not yet taken, at most 64 runs are known at once (RunRegistry), and
+//   a batch that would take the genomes it holds past dds::kMaxHeldGenomeBytes is dropped
+//   unanswered (counted as "excess"), as one beyond the capacity is.
 //
 // All DDS calls are made on the thread that calls Run(); the evaluation threads hand results
 // back through a mutex-protected list and a guard condition. The policies are plain classes:
@@ -117,6 +125,10 @@ class WorkerService {
   std::string TaskSender(dds_instance_handle_t publication);
   // Logs one line about dropped samples of `kind`, rate-limited (LogLimiter).
   void LogDrop(const std::string& kind, const std::string& text, std::chrono::steady_clock::time_point now);
+  // Counts one sample of `kind` dropped (the status's samples_dropped and drops), and logs it.
+  void Dropped(const std::string& kind, const std::string& text, std::chrono::steady_clock::time_point now);
+  // The genome bytes this worker holds: waiting for a definition, queued and running.
+  std::size_t HeldGenomeBytes() const;
   // Queues the pending batches whose definition is known; answers those that cannot be
   // served (rejected run, or waited long enough).
   void ResolvePending(std::chrono::steady_clock::time_point now);
@@ -126,6 +138,7 @@ class WorkerService {
   void ErrorResults(const dds::TaskBatchMsg& batch, const std::string& error);
   void FlushResults(std::chrono::steady_clock::time_point now);
   int InHand() const;
+  std::uint64_t SamplesDropped() const;   // over every kind of drops_
   void MaybeWriteStatus(std::chrono::steady_clock::time_point now, bool force);
   std::chrono::steady_clock::time_point NextWakeUp(std::chrono::steady_clock::time_point now) const;
   void Shutdown();
@@ -149,10 +162,13 @@ class WorkerService {
   RunRegistry runs_;
   std::vector<Pending> pending_;           // batches waiting for their run's definition
   int pending_tasks_ = 0;
+  std::size_t pending_bytes_ = 0;          // their genomes' bytes
   std::uint64_t tasks_received_ = 0;
   std::map<dds_instance_handle_t, std::string> task_senders_;   // task writers seen
-  // Task batches dropped unanswered: another participant's run, or beyond the capacity.
+  // Tasks of the batches dropped unanswered: another participant's run, or beyond the
+  // capacity or the memory bound (for the log lines).
   std::uint64_t foreign_tasks_ = 0, excess_tasks_ = 0;
+  std::map<std::string, std::uint64_t> drops_;   // samples dropped, by kind (Dropped)
   LogLimiter drop_log_;
   std::chrono::steady_clock::time_point next_gone_check_{};
 
