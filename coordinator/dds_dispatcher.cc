@@ -5,6 +5,7 @@
 #include <spdlog/spdlog.h>
 
 #include "cgnp.h"
+#include "dds/sample_limits.h"
 #include "dds/topics.h"
 #include "dds/writer_identity.h"
 #include "util/build_info.h"
@@ -44,7 +45,7 @@ DdsDispatcher::DdsDispatcher(dds_entity_t participant, const pb::RunDefinition& 
       interrupted_(interrupted),
       run_id_(NewRunId(definition.name())),
       registry_(kBuildFingerprint, cgnp_PROTOCOL_VERSION),
-      schedule_(settings),
+      schedule_(settings, dds::MaxBatchTasks(static_cast<size_t>(definition.genome_length()))),
       admission_(run_id_, settings.max_task_failures()),
       wait_(settings.no_worker_timeout_s()) {
   using dds::TopicKind;
@@ -107,6 +108,10 @@ void DdsDispatcher::ReadStatus() {
     if (change.impostor && drop_log_.Allow("impostor status", now))
       spdlog::warn("worker {}: a status from another participant than the live one that advertised it; dropped "
                    "(impostor_statuses counts them){}", s.worker_id, drop_log_.Suppressed("impostor status"));
+    if (change.refused && drop_log_.Allow("registry full", now))
+      spdlog::warn("worker {}: a status under a new id while {} workers are known, the most there is room for; "
+                   "dropped (registry_full_statuses counts them: {}){}", s.worker_id, registry_.max_workers(),
+                   registry_.refused_statuses(), drop_log_.Suppressed("registry full"));
     if (!change.ignored.empty() && drop_log_.Allow("ignored worker", now))
       spdlog::warn("ignoring worker {}: {}{}", s.worker_id, change.ignored, drop_log_.Suppressed("ignored worker"));
     if (change.joined) spdlog::info("worker {} joined ({} threads, capacity {})", s.worker_id, s.threads, s.capacity);
@@ -246,7 +251,13 @@ int DdsDispatcher::workers_alive() const {
 }
 
 std::uint64_t DdsDispatcher::samples_dropped() const {
-  return admission_.dropped() + registry_.impostor_statuses() + reasserts_;
+  return admission_.dropped() + registry_.impostor_statuses() + registry_.refused_statuses() + reasserts_;
+}
+
+std::uint64_t DdsDispatcher::worker_samples_dropped() const {
+  std::uint64_t n = 0;
+  for (const auto& [id, w] : registry_.workers()) n += w.alive ? w.status.samples_dropped : 0;
+  return n;
 }
 
 nlohmann::json DdsDispatcher::Counters() const {
@@ -256,6 +267,7 @@ nlohmann::json DdsDispatcher::Counters() const {
                              {"ignored_workers", registry_.ignored_count()},
                              {"quarantined_workers", registry_.quarantined().size()},
                              {"impostor_statuses", registry_.impostor_statuses()},
+                             {"registry_full_statuses", registry_.refused_statuses()},
                              {"run_definition_reasserts", reasserts_}};
   admission_.AddCounters(counters);
   return counters;

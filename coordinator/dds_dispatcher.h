@@ -55,6 +55,8 @@ class DdsDispatcher : public Evaluator {
   const std::string& run_id() const { return run_id_; }
   // The stray or hostile samples dropped so far (dds::Progress::samples_dropped).
   std::uint64_t samples_dropped() const;
+  // What its live workers say they dropped (dds::Progress::worker_samples_dropped).
+  std::uint64_t worker_samples_dropped() const;
 
  private:
   using Clock = std::chrono::steady_clock;

@@ -43,6 +43,7 @@ void DdsTraining::Report(const dds::Progress& progress) {
   published.name = name_;
   published.workers_alive = dispatcher_ ? dispatcher_->workers_alive() : 0;
   published.samples_dropped = dispatcher_ ? dispatcher_->samples_dropped() : 0;
+  published.worker_samples_dropped = dispatcher_ ? dispatcher_->worker_samples_dropped() : 0;
   try {
     dds::Write(progress_writer_.get(), published);
   } catch (const std::exception& e) {

@@ -5,7 +5,8 @@
 
 namespace cgnp {
 
-DispatchSchedule::DispatchSchedule(const pb::DispatchSettings& settings) : settings_(settings) {}
+DispatchSchedule::DispatchSchedule(const pb::DispatchSettings& settings, size_t max_batch_tasks)
+    : settings_(settings), max_batch_tasks_(max_batch_tasks) {}
 
 void DispatchSchedule::Begin(const std::vector<EvaluationTask>& tasks) {
   tasks_ = &tasks;
@@ -70,7 +71,8 @@ std::vector<DispatchSchedule::Assignment> DispatchSchedule::Assign(WorkerRegistr
       WorkerRegistry::Worker& w = *registry.Find(id);
       const int free = Window(w.status) - static_cast<int>(w.in_flight.size());
       if (free <= 0) continue;
-      const size_t limit = std::min({static_cast<size_t>(free), static_cast<size_t>(settings_.batch_size()), share});
+      const size_t limit =
+          std::min({static_cast<size_t>(free), static_cast<size_t>(settings_.batch_size()), max_batch_tasks_, share});
       std::vector<size_t> taken = Take(id, w, limit, registry.size(), now);
       if (taken.empty()) continue;
       out.push_back({id, std::move(taken)});

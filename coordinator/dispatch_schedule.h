@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <cstddef>
 #include <optional>
 #include <set>
 #include <string>
@@ -51,7 +52,9 @@ class DispatchSchedule {
     std::string worker;
   };
 
-  explicit DispatchSchedule(const pb::DispatchSettings& settings);
+  // `max_batch_tasks`: the most tasks one batch may carry (dds::MaxBatchTasks: batches stay
+  // within the sample size workers take), beside the settings' batch_size.
+  explicit DispatchSchedule(const pb::DispatchSettings& settings, size_t max_batch_tasks = SIZE_MAX);
 
   // Starts a call: every task waits. `tasks` must outlive the call (until Finish).
   void Begin(const std::vector<EvaluationTask>& tasks);
@@ -105,6 +108,7 @@ class DispatchSchedule {
                            Clock::time_point now);
 
   pb::DispatchSettings settings_;
+  size_t max_batch_tasks_;
   const std::vector<EvaluationTask>* tasks_ = nullptr;
   std::map<std::uint64_t, size_t> index_of_;   // task id -> index
   std::vector<TaskState> state_;

@@ -35,6 +35,7 @@ nlohmann::json ToJson(const ProgressRow& row) {
           {"eta_s", p.eta_s},
           {"message", p.message},
           {"samples_dropped", p.samples_dropped},
+          {"worker_samples_dropped", p.worker_samples_dropped},
           {"alive", p.alive}};
 }
 
@@ -54,14 +55,15 @@ std::string Printable(const std::string& text) {
 }
 
 void PrintTable(const std::map<ProgressTable::Key, ProgressRow>& rows) {
-  std::printf("%-28s %-16s %-13s %9s %12s %12s %11s %7s %8s %8s\n", "run", "writer", "phase", "gen", "best", "mean",
-              "evaluations", "workers", "dropped", "eta");
+  std::printf("%-28s %-16s %-13s %9s %12s %12s %11s %7s %8s %8s %8s\n", "run", "writer", "phase", "gen", "best",
+              "mean", "evaluations", "workers", "dropped", "w.drop", "eta");
   for (const auto& [key, row] : rows) {
     const dds::Progress& p = row.progress;
-    std::printf("%-28s %-16s %-13s %4d/%-4d %12.6g %12.6g %11llu %7d %8llu %7.0fs\n", Printable(p.run_id).c_str(),
+    std::printf("%-28s %-16s %-13s %4d/%-4d %12.6g %12.6g %11llu %7d %8llu %8llu %7.0fs\n", Printable(p.run_id).c_str(),
                 row.writer.c_str(), Printable(p.alive ? p.phase : p.phase + "(gone)").c_str(), p.generation,
                 p.generations, p.best, p.mean, static_cast<unsigned long long>(p.evaluations_done), p.workers_alive,
-                static_cast<unsigned long long>(p.samples_dropped), p.eta_s);
+                static_cast<unsigned long long>(p.samples_dropped),
+                static_cast<unsigned long long>(p.worker_samples_dropped), p.eta_s);
   }
   std::fflush(stdout);
 }

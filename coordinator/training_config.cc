@@ -5,6 +5,7 @@
 
 #include "cgnp/genome.h"
 #include "cgnp/network_io.h"
+#include "dds/sample_limits.h"
 #include "optimizer/optimizer.h"
 #include "scenarios/scenario_config.h"
 #include "util/hash.h"
@@ -120,8 +121,18 @@ TrainingPlan LoadTrainingPlan(const std::string& path, const std::string& preset
   Require(d.genome_length() > 0, path, "network", "the template has no optimised genes");
   // Workers parse the definition with protobuf's binary parser and its limits: what would not
   // reach them is refused here, naming the config, rather than failing on every worker.
-  if (pb::RunDefinition sent; !sent.ParseFromString(d.SerializeAsString()))
+  const std::string serialised = d.SerializeAsString();
+  if (pb::RunDefinition sent; !sent.ParseFromString(serialised))
     throw InputError(path + ": network: the run definition would not parse on a worker (nested too deep or too large)");
+  // Workers drop larger samples (dds/sample_limits.h; a definition sample has the header of
+  // a batch), in-process runs refuse them alike.
+  if (serialised.size() + dds::kBatchOverheadBytes > dds::kMaxSampleBytes)
+    throw InputError(path + ": network: the run definition takes " + std::to_string(serialised.size()) +
+                     " bytes; workers take samples of at most " + std::to_string(dds::kMaxSampleBytes) +
+                     " bytes, header included");
+  if (dds::TaskBatchBytes(1, static_cast<std::size_t>(d.genome_length())) > dds::kMaxSampleBytes)
+    throw InputError(path + ": network: a genome of " + std::to_string(d.genome_length()) +
+                     " genes does not fit in one task sample (" + std::to_string(dds::kMaxSampleBytes) + " bytes)");
   plan.config_hash = Hex64(Fnv1a64(config.SerializeAsString() + d.SerializeAsString()));
   return plan;
 }

@@ -2,8 +2,8 @@
 
 namespace cgnp {
 
-WorkerRegistry::WorkerRegistry(std::string fingerprint, int protocol_version)
-    : fingerprint_(std::move(fingerprint)), protocol_version_(protocol_version) {}
+WorkerRegistry::WorkerRegistry(std::string fingerprint, int protocol_version, size_t max_workers)
+    : fingerprint_(std::move(fingerprint)), protocol_version_(protocol_version), max_workers_(max_workers) {}
 
 std::string WorkerRegistry::Unusable(const dds::WorkerStatusMsg& s) const {
   if (s.protocol_version != protocol_version_)
@@ -12,6 +12,7 @@ std::string WorkerRegistry::Unusable(const dds::WorkerStatusMsg& s) const {
 }
 
 void WorkerRegistry::Leave(Worker& w, Change& change) {
+  may_make_room_ = true;
   w.alive = false;
   w.matched = false;   // its reader is gone with it; matched again when it is back
   change.gone = true;
@@ -23,6 +24,14 @@ WorkerRegistry::Change WorkerRegistry::Observe(const dds::WorkerStatusMsg& s,
                                                const std::function<std::string()>& participant_of,
                                                const WriterAlive& writer_alive) {
   Change change;
+  if (workers_.find(s.worker_id) == workers_.end()) {
+    if (!s.alive) return change;   // a dispose of an id never seen: nothing to forget
+    if (workers_.size() >= max_workers_ && !MakeRoom()) {
+      ++refused_statuses_;
+      change.refused = true;
+      return change;
+    }
+  }
   Worker& w = workers_[s.worker_id];
   if (!w.participant.empty() && s.publication_handle != w.status.publication_handle &&
       writer_alive(w.status.publication_handle)) {
@@ -62,6 +71,22 @@ std::vector<std::pair<std::string, WorkerRegistry::Change>> WorkerRegistry::Expi
     out.emplace_back(id, std::move(change));
   }
   return out;
+}
+
+bool WorkerRegistry::MakeRoom() {
+  if (may_make_room_) {
+    may_make_room_ = false;
+    for (auto it = workers_.begin(); it != workers_.end();) {
+      const Worker& w = it->second;
+      if (w.alive || w.quarantined || !w.in_flight.empty()) {
+        ++it;
+        continue;
+      }
+      ignored_.erase(it->first);
+      it = workers_.erase(it);
+    }
+  }
+  return workers_.size() < max_workers_;
 }
 
 void WorkerRegistry::Promote(const std::string& id) {

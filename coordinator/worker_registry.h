@@ -33,6 +33,11 @@ namespace cgnp {
 //   written before the new reader is there.
 // - `in_flight` spans EvaluateAll calls: a task of an earlier call keeps its slot until
 //   its worker answers.
+// - At most `max_workers` ids are known at once, so that a flood of statuses under fresh
+//   ids cannot grow the registry without bound. When it is full, the workers that are gone
+//   and hold nothing (and are not quarantined) are forgotten to make room; if none are, a
+//   status under a new id is refused (Change::refused, counted): the workers known keep
+//   working, a new one is taken once room is made. A dispose of an id never seen adds nothing.
 class WorkerRegistry {
  public:
   struct Worker {
@@ -57,10 +62,14 @@ class WorkerRegistry {
     bool gone = false;                // lost liveliness
     std::string ignored;              // the reason, the first time it is found unusable
     std::set<std::uint64_t> released; // the tasks it held when it went
+    bool refused = false;             // a new id, and the registry is full of live workers
   };
 
+  // Enough for the 10,000 workers a thesis run could use (issue 15), with room to spare.
+  static constexpr size_t kMaxWorkers = 16384;
+
   // `fingerprint` and `protocol_version`: what a usable worker must advertise.
-  WorkerRegistry(std::string fingerprint, int protocol_version);
+  WorkerRegistry(std::string fingerprint, int protocol_version, size_t max_workers = kMaxWorkers);
 
   // Whether the writer behind a publication handle is still there (matched).
   using WriterAlive = std::function<bool(dds_instance_handle_t)>;
@@ -96,11 +105,17 @@ class WorkerRegistry {
   const std::vector<std::string>& quarantined() const { return quarantined_; }
   size_t ignored_count() const { return ignored_.size(); }
   std::uint64_t impostor_statuses() const { return impostor_statuses_; }
+  // Statuses under new ids refused because the registry was full.
+  std::uint64_t refused_statuses() const { return refused_statuses_; }
+  size_t max_workers() const { return max_workers_; }
 
  private:
   std::string Unusable(const dds::WorkerStatusMsg& s) const;
   // Marks `w` gone and hands back what it held.
-  static void Leave(Worker& w, Change& change);
+  void Leave(Worker& w, Change& change);
+  // Whether there is room for one more id, once the gone workers holding nothing are
+  // forgotten (looked for only after a worker went since the last look).
+  bool MakeRoom();
 
   std::string fingerprint_;
   int protocol_version_;
@@ -108,6 +123,9 @@ class WorkerRegistry {
   std::set<std::string> ignored_;
   std::vector<std::string> quarantined_;
   std::uint64_t impostor_statuses_ = 0;
+  size_t max_workers_;
+  std::uint64_t refused_statuses_ = 0;
+  bool may_make_room_ = true;   // a worker went since MakeRoom last looked
 };
 
 }  // namespace cgnp

@@ -146,6 +146,7 @@ add_executable(cgnp_integration_tests
   integration/distributed_training_test.cc
   integration/malformed_samples_test.cc
   integration/rogue_participant_test.cc
+  integration/worker_memory_test.cc
   integration/full_disk_test.cc
   integration/security_test.cc
   integration/capture_test.cc

@@ -174,5 +174,32 @@ TEST(WorkerRegistryTest, AWorkerWhoseWriterWentWithoutAWordExpiresAndItsIdIsFree
   EXPECT_EQ(registry.Find("a")->participant, "P2");
 }
 
+TEST(WorkerRegistryTest, AFullRegistryRefusesNewIdsAndMakesRoomFromGoneWorkersOnly) {
+  WorkerRegistry registry(kBuild, kProtocol, 3);
+  for (const char* id : {"a", "b", "c"}) registry.Observe(Status(id), Participant("P"), AllAlive);
+  const WorkerRegistry::Change refused = registry.Observe(Status("d", 2), Participant("Q"), AllAlive);
+  EXPECT_TRUE(refused.refused);
+  EXPECT_EQ(registry.Find("d"), nullptr);
+  EXPECT_EQ(registry.size(), 3u);
+  EXPECT_EQ(registry.refused_statuses(), 1u);
+  EXPECT_FALSE(registry.Observe(Gone("zz", 3), Participant("R"), AllAlive).refused) << "a dispose adds nothing";
+  EXPECT_EQ(registry.Find("zz"), nullptr);
+
+  // A worker that holds a task, or is quarantined, keeps its place when it goes; one that
+  // holds nothing makes room.
+  registry.Find("a")->in_flight.insert(7);
+  std::set<std::uint64_t> released;
+  ASSERT_TRUE(registry.Quarantine("b", released));
+  registry.Observe(Gone("b"), Participant("P"), AllAlive);
+  EXPECT_TRUE(registry.Observe(Status("d", 2), Participant("Q"), AllAlive).refused) << "nobody gone holds nothing";
+  registry.Observe(Gone("c"), Participant("P"), AllAlive);
+  EXPECT_TRUE(registry.Observe(Status("d", 2), Participant("Q"), AllAlive).joined);
+  EXPECT_EQ(registry.Find("c"), nullptr) << "forgotten to make room";
+  EXPECT_NE(registry.Find("a"), nullptr);
+  EXPECT_TRUE(registry.Find("b")->quarantined);
+  EXPECT_EQ(registry.refused_statuses(), 2u);
+  EXPECT_TRUE(registry.Observe(Status("c"), Participant("P"), AllAlive).refused) << "full again";
+}
+
 }  // namespace
 }  // namespace cgnp

@@ -4,7 +4,8 @@
 // tampers with the run definition (the real hash over other bytes, and a recomputed hash),
 // disposes and replaces it, forges task batches that would make the worker report errors
 // for the run's tasks, floods the worker's status with disposes, and forges the run's
-// progress with bytes that are not UTF-8. The run ends exactly as in-process, without a
+// progress with bytes that are not UTF-8, and floods the coordinator with statuses under more
+// fresh worker ids than its registry holds. The run ends exactly as in-process, without a
 // single task moved or failed, the attacks are counted, and a monitor shows both progress
 // records with their writers.
 #include <gtest/gtest.h>
@@ -25,6 +26,9 @@ namespace {
 
 using dds::TopicKind;
 using std::chrono::seconds;
+
+// The worker ids a coordinator's registry holds at most (WorkerRegistry::kMaxWorkers).
+constexpr size_t kRegistryRoom = 16384;
 
 // The rogue's entities, on the run's domain and the loopback config.
 struct Rogue {
@@ -95,6 +99,14 @@ void Attack(Rogue& rogue, const dds::RunDefinitionMsg& run, const dds::WorkerSta
   // Forged progress under the run's id, with bytes that are not UTF-8.
   dds::Write(rogue.progress_writer.get(),
              dds::Progress{.run_id = run.run_id, .name = "forged \xff\xfe", .phase = "done", .generation = 999});
+  // A flood of statuses under fresh worker ids (of another build), 100 more than the
+  // coordinator's registry has room for.
+  dds::WorkerStatusMsg fake = honest;
+  fake.build_fingerprint = "rogue build";
+  for (size_t i = 0; i < kRegistryRoom + 100; ++i) {
+    fake.worker_id = "fake-" + std::to_string(i);
+    dds::Write(rogue.status_writer.get(), fake);
+  }
   // A flood of status disposes and re-registrations under the worker's id, for half a second.
   const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
   while (std::chrono::steady_clock::now() < end) {
@@ -140,6 +152,8 @@ TEST(RogueParticipantTest, ChangesNothingInTheRunAndIsCounted) {
   EXPECT_GE(dispatch["impostor_statuses"], 2) << dispatch.dump();
   EXPECT_GE(dispatch["impostor_results"], 200);
   EXPECT_GE(dispatch["run_definition_reasserts"], 1);
+  EXPECT_GE(dispatch["registry_full_statuses"], 90) << "the fake ids beyond the registry's room (16384)";
+  EXPECT_LE(CountInFile(dir / "coordinator.log", "the most there is room for"), 10) << "rate-limited";
   EXPECT_EQ(dispatch["failed_results"], 0) << "no forged task made the worker fail";
   EXPECT_EQ(dispatch["reassignments"], 0) << "no task taken from the live worker";
   const std::string worker_log = dir / "worker.log";
