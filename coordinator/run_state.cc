@@ -50,6 +50,7 @@ pb::Checkpoint RunState::ToCheckpoint(const std::string& config_hash, double tra
   ToProto(s.climbers, c.mutable_climbers());
   c.set_hc_local_max_reached(s.hc_local_max);
   c.set_evaluations(s.evaluations);
+  for (std::uint64_t n : s.climber_evaluations) c.add_climber_evaluations(n);
   c.set_ga_best_fitness(s.ga_best);
   c.set_optimizer_state(s.optimizer->SaveState());
   c.set_next_task_id(next_task_id);
@@ -72,6 +73,7 @@ RunState RunState::FromCheckpoint(const pb::Checkpoint& c, const TrainingPlan& p
   s.climbers = FromProto(c.climbers());
   s.hc_local_max = c.hc_local_max_reached();
   s.evaluations = c.evaluations();
+  s.climber_evaluations.assign(c.climber_evaluations().begin(), c.climber_evaluations().end());
   s.ga_best = c.ga_best_fitness();
   s.rows = CheckpointRows(c, where);
   state.next_task_id = c.next_task_id();

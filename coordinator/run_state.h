@@ -34,6 +34,9 @@ struct SearchState {
   std::vector<Individual> climbers;
   bool hc_local_max = false;
   std::uint64_t evaluations = 0;          // distinct evaluations asked for
+  // Of those, the hill-climbing rounds' per climber (climbers' order): a neighbour shared by
+  // several climbers counts for the first that asked for it. Empty before the first round.
+  std::vector<std::uint64_t> climber_evaluations;
   double ga_best = 0;                     // the final population's best, once the GA is done
   std::vector<GenerationRow> rows;        // generations.csv so far
 };

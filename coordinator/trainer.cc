@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <cstdio>
 #include <numeric>
+#include <set>
 
 #include <spdlog/spdlog.h>
 
@@ -147,6 +148,7 @@ void Trainer::RunHillClimbing() {
       neighbours.push_back(Neighbours(c.genome, genes_));
       all.insert(all.end(), neighbours.back().begin(), neighbours.back().end());
     }
+    CountClimberEvaluations(neighbours);
     const std::vector<double> fitness = EvaluateGenomes(all);
     std::vector<std::vector<double>> per_climber;
     size_t k = 0;
@@ -160,6 +162,16 @@ void Trainer::RunHillClimbing() {
     SaveCheckpoint();
     Report("hill_climbing", generations + search().hc_round, search().climbers);
   }
+}
+
+void Trainer::CountClimberEvaluations(const std::vector<std::vector<Genome>>& neighbours) {
+  // What EvaluateGenomes will count: genomes not in the cache, each once, in this order.
+  std::vector<std::uint64_t>& counts = search().climber_evaluations;
+  counts.resize(neighbours.size(), 0);
+  std::set<Genome> seen;
+  for (size_t c = 0; c < neighbours.size(); ++c)
+    for (const Genome& g : neighbours[c])
+      if (!search().cache.Find(g) && seen.insert(g).second) ++counts[c];
 }
 
 const Individual& Trainer::BestOf(const std::vector<Individual>& individuals) {
@@ -270,6 +282,11 @@ RunSummary Trainer::SummaryOfRun(const std::string& status) const {
   s.status = status;
   s.hc_rounds = search().hc_round;
   s.evaluations = search().evaluations;
+  // The GA's share is the count at its last generation's row (rows are 0..G, then rounds).
+  const size_t generations = static_cast<size_t>(plan_.config.ga().generations());
+  s.ga_evaluations = search().rows.size() > generations ? search().rows[generations].evaluations : s.evaluations;
+  s.hc_evaluations = s.evaluations - s.ga_evaluations;
+  s.climber_evaluations = search().climber_evaluations;
   s.wall_seconds = TrainingSeconds();
   s.workers_seen = evaluator_.workers_seen();
   s.dispatch = evaluator_.Counters();

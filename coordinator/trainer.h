@@ -56,6 +56,8 @@ class Trainer {
   void StartGa();
   void RunGa();
   void RunHillClimbing();
+  // Adds the evaluations one round's `neighbours` (per climber) will cost to each climber's count.
+  void CountClimberEvaluations(const std::vector<std::vector<Genome>>& neighbours);
   void AddRow(int generation, const std::vector<Individual>& individuals, double seconds);
   void Report(const std::string& phase, int generation, const std::vector<Individual>& individuals);
   void SaveCheckpoint();

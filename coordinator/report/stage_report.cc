@@ -49,6 +49,19 @@ std::string Counted(double n, const std::string& singular) {
   return Fixed(n, 0) + " " + singular + (std::lround(n) == 1 ? "" : "s");
 }
 
+// "; 1200 in the GA, 396 in hill climbing (per climber: 180, 120, 96)" from the summary, or ""
+// for one written before it counted them.
+std::string EvaluationShares(const RunSummary& s) {
+  if (s.ga_evaluations + s.hc_evaluations != s.evaluations || s.ga_evaluations == 0) return "";
+  std::string out = "; " + std::to_string(s.ga_evaluations) + " in the GA, " + std::to_string(s.hc_evaluations) +
+                    " in hill climbing";
+  if (s.climber_evaluations.empty()) return out;
+  out += " (per climber: ";
+  for (size_t c = 0; c < s.climber_evaluations.size(); ++c)
+    out += (c ? ", " : "") + std::to_string(s.climber_evaluations[c]);
+  return out + ")";
+}
+
 // The name of a scenario kind in messages ("no" for none).
 std::string KindName(pb::Scenario::KindCase kind) {
   const ScenarioType* type = FindScenarioType(kind);
@@ -386,7 +399,8 @@ std::string Report(const StageRun& run, const nlohmann::json& heldout, const std
   settings.Row({"genes", std::to_string(run.plan.definition.genome_length())});
   settings.Row({"training scenario", DescribeScenario(scenario) + "; evaluation seed " +
                                          std::to_string(run.plan.definition.evaluation_seed())});
-  settings.Row({"evaluations", Fixed(static_cast<double>(s.evaluations), 0) + " (distinct genomes)"});
+  settings.Row({"evaluations", Fixed(static_cast<double>(s.evaluations), 0) + " (distinct genomes)" +
+                                   EvaluationShares(s)});
   settings.Row({"wall time", Duration(s.wall_seconds) +
                                  (s.workers_seen > 0 ? ", " + Counted(s.workers_seen, "worker") + " seen" : "")});
   md += settings.Text() + "\n";

@@ -20,6 +20,8 @@ json Encode(const RunSummary& s) {
       {"status", s.status},
       {"hc_rounds", s.hc_rounds},
       {"evaluations", s.evaluations},
+      {"evaluations_by_phase", {{"ga", s.ga_evaluations}, {"hill_climbing", s.hc_evaluations}}},
+      {"hc_evaluations_by_climber", s.climber_evaluations},
       {"wall_seconds", s.wall_seconds},
       {"workers_seen", s.workers_seen},
       {"dispatch", s.dispatch},
@@ -96,6 +98,12 @@ RunSummary ParseSummary(const std::string& text, const std::string& where) {
   Take(j, "generation", s.generation, where);
   Take(j, "hc_rounds", s.hc_rounds, where);
   Take(j, "evaluations", s.evaluations, where);
+  if (const auto phases = j.find("evaluations_by_phase"); phases != j.end() && !phases->is_null()) {
+    if (!phases->is_object()) throw InputError(where + ": \"evaluations_by_phase\" is " + phases->type_name());
+    Take(*phases, "ga", s.ga_evaluations, where + ": evaluations_by_phase");
+    Take(*phases, "hill_climbing", s.hc_evaluations, where + ": evaluations_by_phase");
+  }
+  Take(j, "hc_evaluations_by_climber", s.climber_evaluations, where);
   Take(j, "wall_seconds", s.wall_seconds, where);
   Take(j, "workers_seen", s.workers_seen, where);
   Take(j, "dispatch", s.dispatch, where);

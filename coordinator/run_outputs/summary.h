@@ -5,6 +5,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -45,6 +46,11 @@ struct RunSummary {
   // Every run.
   int hc_rounds = 0;
   std::uint64_t evaluations = 0;
+  // Where they went ("evaluations_by_phase", "hc_evaluations_by_climber"): the GA's and hill
+  // climbing's (ga + hc = evaluations), and hill climbing's per climber, in the order they were chosen (best first).
+  // Zero and empty in summaries written before they were kept.
+  std::uint64_t ga_evaluations = 0, hc_evaluations = 0;
+  std::vector<std::uint64_t> climber_evaluations;
   // What measures time or the machine: the only fields two runs of one config may differ in.
   double wall_seconds = 0;              // training time, summed over the runs a resume continues
   int workers_seen = 0;

@@ -85,6 +85,9 @@ TEST(SummaryTest, ADoneAndAFailedSummaryReadBackAsWritten) {
   done.template_fitness = 0.25;
   done.hc_rounds = 2;
   done.evaluations = 1234567890123ull;
+  done.ga_evaluations = 1234567890000ull;
+  done.hc_evaluations = 123;
+  done.climber_evaluations = {100, 20, 3};
   done.wall_seconds = 1.5;
   done.workers_seen = 4;
   done.dispatch = {{"replays", 1}};
@@ -101,6 +104,9 @@ TEST(SummaryTest, ADoneAndAFailedSummaryReadBackAsWritten) {
   EXPECT_EQ(back.best_metrics, done.best_metrics);
   EXPECT_EQ(back.template_fitness, done.template_fitness);
   EXPECT_EQ(back.evaluations, done.evaluations);
+  EXPECT_EQ(back.ga_evaluations, done.ga_evaluations);
+  EXPECT_EQ(back.hc_evaluations, done.hc_evaluations);
+  EXPECT_EQ(back.climber_evaluations, done.climber_evaluations);
   EXPECT_EQ(back.dispatch, done.dispatch);
   EXPECT_TRUE(back.done());
 

@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -110,7 +111,8 @@ class TrainerTest : public ::testing::Test {
   static void ExpectSame(const Outputs& o, const Outputs& expected) {
     EXPECT_EQ(o.best, expected.best);
     EXPECT_EQ(o.generations, expected.generations);
-    for (const char* key : {"best_fitness", "ga_best_fitness", "hc_best_fitness", "evaluations", "hc_rounds", "best_metrics"})
+    for (const char* key : {"best_fitness", "ga_best_fitness", "hc_best_fitness", "evaluations", "hc_rounds", "best_metrics",
+                            "evaluations_by_phase", "hc_evaluations_by_climber"})
       EXPECT_EQ(o.summary[key], expected.summary[key]) << key;
   }
   // Writes the config again with `ga { ... optimizer: name }`.
@@ -199,6 +201,27 @@ TEST_P(OptimizerResumeTest, AnInterruptedRunResumesToTheUninterruptedOutputs) {
 
 // gen0_best.textproto is written with generation 0's checkpoint (a checkpoint implies it),
 // ga_best.textproto when the GA ends; an interrupted and resumed run writes the clean run's.
+// issue 15, "Where evaluations go": the GA's and hill climbing's shares, and each climber's.
+TEST_F(TrainerTest, TheSummaryCountsEvaluationsPerPhaseAndPerClimber) {
+  const nlohmann::json& s = clean_.summary;
+  const std::uint64_t ga = s["evaluations_by_phase"]["ga"], hc = s["evaluations_by_phase"]["hill_climbing"];
+  EXPECT_EQ(ga + hc, s["evaluations"].get<std::uint64_t>());
+  // The GA's share is the count on generation 4's row of generations.csv (cumulative).
+  std::istringstream rows(clean_.generations);
+  std::string line;
+  for (int i = 0; i <= 5; ++i) std::getline(rows, line);   // the header, then generations 0..4
+  EXPECT_EQ(line.substr(line.rfind(',') + 1), std::to_string(ga)) << line;
+  const std::vector<std::uint64_t> climbers = s["hc_evaluations_by_climber"];
+  ASSERT_EQ(climbers.size(), 2u) << "the top 10% of 12, rounded up";
+  std::uint64_t sum = 0;
+  for (std::uint64_t n : climbers) {
+    EXPECT_GT(n, 0u);
+    sum += n;
+  }
+  EXPECT_EQ(sum, hc);
+  EXPECT_GT(hc, 0u);
+}
+
 TEST_F(TrainerTest, TheBestOfGenerationZeroAndOfTheGaAreWrittenBesideBest) {
   const std::string clean = In(dir_, "clean");
   // Each is worth, in the training scenario, the maximum of its generations.csv row.
