@@ -32,7 +32,8 @@ nlohmann::json SampleJson(const cgnp::Progress& p) {
           {"elapsed_s", p.elapsed_s()},
           {"eta_s", p.eta_s()},
           {"message", p.message()},
-          {"samples_dropped", p.samples_dropped()}};
+          {"samples_dropped", p.samples_dropped()},
+          {"worker_samples_dropped", p.worker_samples_dropped()}};
 }
 
 nlohmann::json SampleJson(const cgnp::WorkerStatus& s) {
@@ -45,7 +46,9 @@ nlohmann::json SampleJson(const cgnp::WorkerStatus& s) {
           {"in_hand", s.in_hand()},
           {"tasks_done", s.tasks_done()},
           {"build_fingerprint", s.build_fingerprint()},
-          {"protocol_version", s.protocol_version()}};
+          {"protocol_version", s.protocol_version()},
+          {"samples_dropped", s.samples_dropped()},
+          {"drops", s.drops()}};
 }
 
 const char* KeyName(const cgnp::Progress&) { return "run_id"; }
