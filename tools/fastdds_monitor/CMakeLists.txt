@@ -30,6 +30,6 @@ target_include_directories(cgnp_fastdds_types SYSTEM PUBLIC ${generated_dir})
 target_link_libraries(cgnp_fastdds_types PUBLIC fastrtps fastcdr)
 target_compile_options(cgnp_fastdds_types PRIVATE -w)
 
-add_executable(cgnp-fastdds-monitor main.cc sample_json.cc)
+add_executable(cgnp-fastdds-monitor main.cc sample_json.cc asan_default_options.cc)
 target_link_libraries(cgnp-fastdds-monitor PRIVATE cgnp_fastdds_types CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_property(GLOBAL PROPERTY CGNP_FASTDDS_MONITOR $<TARGET_FILE:cgnp-fastdds-monitor>)
