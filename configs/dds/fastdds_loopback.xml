@@ -30,6 +30,8 @@
             <leaseDuration><sec>3</sec></leaseDuration>
             <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
           </discovery_config>
+          <!-- Multicast off: no multicast locator is listed, and Fast DDS 2.9 adds none once
+               unicast locators are given (it rejects an empty list). -->
           <metatrafficUnicastLocatorList>
             <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
           </metatrafficUnicastLocatorList>
