@@ -17,6 +17,10 @@ const std::vector<VariableInfo>& Variables() {
       {"RobotLeftGoalDistance", "distance from the robot's centre to the nearest point of the keeper line in front of the left goal", "mm", 0, 3000, 0.01, false},
       {"LeftGoalInterceptDistance", "distance from the robot's centre to the point where the ball's path crosses the keeper line (the line's point level with the ball while the ball is not heading for it; platform.interception)", "mm", 0, 3000, 0.01, false},
       {"RobotLeftGoalInterceptAbsAngle", "unsigned angle from the robot's forward direction to that interception point", "deg", 0, 180, 0.1, false},
+      // The two below are not the thesis's: 7.3.4 proposes "new nodes ... to judge the
+      // distance to the middle of the goal area", so that a keeper can go home between shots.
+      {"RobotLineCentreDistance", "distance from the robot's centre to the middle of the keeper line (the middle of the goal mouth)", "mm", 0, 3000, 0.01, false},
+      {"BallLineTime", "time until the ball reaches the keeper line at its present velocity; 10 while it does not head for the line", "s", 0, 10, 0.01, false},
   };
   return table;
 }

@@ -15,7 +15,7 @@ using VariableId = int;
 
 // One environment variable a node can read. The simulation fills the values; this table is
 // the contract between the two, and the documentation of it (README, "Environment
-// variables"). Everything is in millimetres and degrees.
+// variables"). Everything is in millimetres, degrees and seconds.
 struct VariableInfo {
   std::string_view name;
   std::string_view meaning;
@@ -48,6 +48,8 @@ inline constexpr VariableId kAbsRobotNorthAngle = 3;
 inline constexpr VariableId kRobotLeftGoalDistance = 4;
 inline constexpr VariableId kLeftGoalInterceptDistance = 5;
 inline constexpr VariableId kRobotLeftGoalInterceptAbsAngle = 6;
+inline constexpr VariableId kRobotLineCentreDistance = 7;
+inline constexpr VariableId kBallLineTime = 8;
 }  // namespace var
 
 }  // namespace cgnp

@@ -51,6 +51,7 @@ std::string TargetName(pb::Target target) {
     case pb::TARGET_BALL: return "the ball";
     case pb::TARGET_KEEPER_LINE: return "the keeper line";
     case pb::TARGET_NORTH: return "north";
+    case pb::TARGET_LINE_CENTRE: return "the keeper line's middle";
     default: return "";
   }
 }

@@ -74,7 +74,8 @@ bool WaitForData(Msg& out, Take take) {
   }, seconds(60));
 }
 
-void Attack(Rogue& rogue, const dds::RunDefinitionMsg& run, const dds::WorkerStatusMsg& honest) {
+void Attack(Rogue& rogue, const dds::RunDefinitionMsg& run, const dds::WorkerStatusMsg& honest,
+            const std::string& worker_log) {
   // Hijack: the honest worker's status, fingerprint and all, from another participant, then
   // results under its id.
   dds::Write(rogue.status_writer.get(), honest);
@@ -83,6 +84,9 @@ void Attack(Rogue& rogue, const dds::RunDefinitionMsg& run, const dds::WorkerSta
   dds::Write(rogue.result_writer.get(), dds::ResultBatchMsg{run.run_id, "honest", forged});
   // Tampering, dispose and replacement of the run definition.
   dds::Write(rogue.run_writer.get(), Tampered(run, true));
+  // The worker's reader keeps the last sample of each run: written at once, the next one could
+  // replace this one before the worker reads it, and only the publisher check would be seen.
+  WaitFor([&] { return FileContains(worker_log, "its bytes hash to"); }, seconds(20));
   dds::Write(rogue.run_writer.get(), Tampered(run, false));
   dds::Dispose(rogue.run_writer.get(), run);
   dds::RunDefinitionMsg garbage = run;
@@ -134,7 +138,7 @@ TEST(RogueParticipantTest, ChangesNothingInTheRunAndIsCounted) {
   dds::RunDefinitionMsg run;
   ASSERT_TRUE(WaitForData(run, [&] { return dds::TakeRunDefinitions(rogue.run_reader.get()); }));
   ASSERT_TRUE(WaitFor([&] { return GenerationsDone(dir / "out") >= 1; }, seconds(60)));
-  Attack(rogue, run, honest);
+  Attack(rogue, run, honest, dir / "worker.log");
 
   Process monitor({CoordinatorBinary(), "monitor", "--once", "--json", "--timeout", "10", "--domain",
                    std::to_string(domain), "--dds-config", LoopbackConfig()},

@@ -22,6 +22,28 @@ TEST(SensorsTest, RegistryOrderMatchesTheIds) {
   EXPECT_EQ(Variable(var::kRobotLeftGoalDistance).name, "RobotLeftGoalDistance");
   EXPECT_EQ(Variable(var::kLeftGoalInterceptDistance).name, "LeftGoalInterceptDistance");
   EXPECT_EQ(Variable(var::kRobotLeftGoalInterceptAbsAngle).name, "RobotLeftGoalInterceptAbsAngle");
+  EXPECT_EQ(Variable(var::kRobotLineCentreDistance).name, "RobotLineCentreDistance");
+  EXPECT_EQ(Variable(var::kBallLineTime).name, "BallLineTime");
+  EXPECT_EQ(Variables().size(), 9u);
+}
+
+TEST(SensorsTest, TheLinesMiddleAndTheBallsTimeToReachTheLine) {
+  SoccerWorld world(PlatformSettings{});
+  const double line_x = sensing::KeeperLineX(world.platform());
+  world.AddRobot(Pose{line_x + 300, 400, 90});
+  world.AddBall(line_x + 1500, 0, /*sensor=*/false, 0);
+  const RobotEnvironment env(world, 0, 0);
+  EXPECT_NEAR(env.Read(var::kRobotLineCentreDistance, pb::TARGET_BALL), 500, 1e-3);
+  EXPECT_NEAR(env.Read(var::kTargetDistance, pb::TARGET_LINE_CENTRE), 500, 1e-3);
+  EXPECT_NEAR(env.Read(var::kTargetAngle, pb::TARGET_LINE_CENTRE), -180 + 36.8699, 1e-3);  // behind, on the left
+  EXPECT_EQ(env.Read(var::kBallLineTime, pb::TARGET_BALL), sensing::kNeverReachesLine);    // a still ball
+
+  world.ball(0).SetLinearVelocity(ToUnits(-1000, 300));   // 1.5 s from the line at 1 m/s towards it
+  EXPECT_NEAR(env.Read(var::kBallLineTime, pb::TARGET_BALL), 1.5, 1e-3);
+  world.ball(0).SetLinearVelocity(ToUnits(-100, 0));      // 15 s away: capped
+  EXPECT_EQ(env.Read(var::kBallLineTime, pb::TARGET_BALL), sensing::kNeverReachesLine);
+  world.ball(0).SetLinearVelocity(ToUnits(1000, 0));      // moving away
+  EXPECT_EQ(env.Read(var::kBallLineTime, pb::TARGET_BALL), sensing::kNeverReachesLine);
 }
 
 TEST(SensorsTest, AnglesAreNormalisedToTheHalfOpenCircle) {

@@ -34,6 +34,11 @@ bool HeadsForLine(const Point& ball, const Point& velocity, double line_x) {
   return velocity.x < -1.0 && ball.x > line_x;
 }
 
+double TimeToLine(const Point& ball, const Point& velocity, double line_x) {
+  if (!HeadsForLine(ball, velocity, line_x)) return kNeverReachesLine;
+  return std::min(kNeverReachesLine, (line_x - ball.x) / velocity.x);
+}
+
 Point Interception(const Point& ball, const Point& velocity, double line_x, double half_length) {
   double y = ball.y;
   if (HeadsForLine(ball, velocity, line_x)) y = ball.y + velocity.y * (line_x - ball.x) / velocity.x;
@@ -84,6 +89,7 @@ Point RobotEnvironment::TargetPoint(pb::Target target, const Pose& pose) const {
   switch (target) {
     case pb::TARGET_KEEPER_LINE: return sensing::NearestKeeperLinePoint(Point{pose.x_mm, pose.y_mm}, line_x_, line_half_length_);
     case pb::TARGET_NORTH: return Point{pose.x_mm, field::kHalfWidth};
+    case pb::TARGET_LINE_CENTRE: return Point{line_x_, 0};
     default: return BallPosition();
   }
 }
@@ -108,6 +114,8 @@ double RobotEnvironment::Read(VariableId id, pb::Target target) const {
       if (point->x == pose.x_mm && point->y == pose.y_mm) return 0;
       return std::fabs(std::atan2(point->y - pose.y_mm, point->x - pose.x_mm) * 180.0 / M_PI - pose.heading_deg);
     }
+    case var::kRobotLineCentreDistance: return Distance(pose, Point{line_x_, 0});
+    case var::kBallLineTime: return sensing::TimeToLine(BallPosition(), BallVelocity(), line_x_);
   }
   return 0;
 }

@@ -29,6 +29,10 @@ Point NearestKeeperLinePoint(const Point& p, double line_x = field::kKeeperLineX
                              double half_length = field::kKeeperLineHalfLength);
 // Whether the ball moves towards the keeper line at `line_x` and has not yet passed it.
 bool HeadsForLine(const Point& ball, const Point& ball_velocity, double line_x = field::kKeeperLineX);
+// Seconds until the ball reaches the keeper line at its present velocity (drag ignored), at
+// most kNeverReachesLine, which is also the value while it does not head for the line.
+inline constexpr double kNeverReachesLine = 10.0;
+double TimeToLine(const Point& ball, const Point& ball_velocity, double line_x = field::kKeeperLineX);
 // Where the ball's path crosses the keeper line: the crossing while the ball heads for it,
 // otherwise the line's point level with the ball; either clamped to the line's ends,
 // `half_length` either side of the centre line.
@@ -39,7 +43,7 @@ Point Interception(const Point& ball, const Point& ball_velocity, double line_x 
 // The environment of one robot in a SoccerWorld: fills the registry's variables from the
 // robot's pose and its lane's ball, and passes wheel commands to the world. TARGET_BALL is
 // the ball, TARGET_KEEPER_LINE the nearest point of the keeper line, TARGET_NORTH the point
-// of the north wall straight north of the robot.
+// of the north wall straight north of the robot, TARGET_LINE_CENTRE the keeper line's middle.
 class RobotEnvironment : public Environment {
  public:
   RobotEnvironment(SoccerWorld& world, int robot, int ball);
