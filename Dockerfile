@@ -1,22 +1,50 @@
 # One image with both programs: a worker by default, the coordinator on request
-# (README, "Scale out"). Built from Debian bookworm with the very package list and setup
+# (README, "Containers"). Built from Debian bookworm with the very package list and setup
 # code the scripts use (scripts/packages.txt, its build and runtime sections, and
 # scripts/lib/setup.sh), so they cannot drift.
 #
-#   docker build -t cgnp .
-#   docker run --rm --network host -e CGNP_DDS_ADDRESS=10.0.0.12 -e CGNP_DDS_PEER=10.0.0.10 cgnp
-#   docker run --rm --network host -v $PWD/runs:/runs -e CGNP_DDS_ADDRESS=10.0.0.10 \
-#     -e CGNP_DDS_PEER=10.0.0.10 cgnp coordinator train --config /usr/share/cgnp/smoke.textproto --out /runs/smoke
+#   podman build --format docker -t cgnp .      (docker build -t cgnp .)
+#   podman run --rm cgnp --help
+#   podman run --rm --network host -e CGNP_DDS_ADDRESS=10.0.0.12 -e CGNP_DDS_PEER=10.0.0.10 cgnp --threads 2
+#
+# `--format docker` keeps the HEALTHCHECK: podman's default OCI format has no field for it.
+# Two stages: `build` has the toolchain and the -dev packages and builds the two programs
+# only (BUILD_TESTING=OFF, the host's build type and flags: the same build fingerprint as a
+# host build of the same sources, cmake/build_fingerprint.cmake); the final stage has the
+# runtime libraries, the two stripped programs, the entry point and the configs.
 #
 # Environment: CYCLONEDDS_URI (a DDS config; default: /usr/share/cgnp/dds/lan.xml when
 # CGNP_DDS_ADDRESS is set, else loopback, inside the container only), CGNP_DDS_ADDRESS and
 # CGNP_DDS_PEER (for lan.xml), CGNP_THREADS (worker threads), CGNP_DOMAIN (DDS domain).
-FROM debian:bookworm
+ARG CGNP_BASE=debian:bookworm
+
+FROM ${CGNP_BASE} AS build
+# The package layer first, from the package list alone: an edit of the sources reuses it.
+COPY scripts/packages.txt /src/scripts/packages.txt
+COPY scripts/lib/setup.sh /src/scripts/lib/setup.sh
+RUN bash -c 'source /src/scripts/lib/setup.sh && cgnp_ensure_packages build' \
+ && rm -rf /var/lib/apt/lists/*
 COPY . /src
-# `cmake --install` puts the programs and the entry point in /usr/bin and the configs in
-# /usr/share/cgnp, where the programs and the entry point look for them.
-RUN bash -c 'source /src/scripts/lib/setup.sh && cgnp_ensure_packages build runtime && cgnp_build /src/build -DBUILD_TESTING=OFF' \
- && cmake --install /src/build --prefix /usr \
- && rm -rf /src/build && rm -rf /var/lib/apt/lists/*
+# The commit, for the logs only (.dockerignore drops .git): --build-arg CGNP_GIT_COMMIT=...
+ARG CGNP_GIT_COMMIT=""
+ARG CGNP_BUILD_TYPE=RelWithDebInfo
+RUN cmake -S /src -B /build -DCMAKE_BUILD_TYPE=${CGNP_BUILD_TYPE} -DBUILD_TESTING=OFF >/dev/null \
+ && cmake --build /build -j "$(nproc)" --target cgnp-coordinator cgnp-worker \
+ && DESTDIR=/install cmake --install /build --prefix /usr --strip
+
+FROM ${CGNP_BASE}
+COPY scripts/packages.txt /tmp/cgnp/scripts/packages.txt
+COPY scripts/lib/setup.sh /tmp/cgnp/scripts/lib/setup.sh
+RUN bash -c 'source /tmp/cgnp/scripts/lib/setup.sh && cgnp_ensure_packages runtime' \
+ && rm -rf /var/lib/apt/lists/* /var/cache/apt/*.bin /tmp/cgnp \
+ && echo 'cgnp:x:10001:10001:cgnp:/home/cgnp:/usr/sbin/nologin' >>/etc/passwd \
+ && echo 'cgnp:x:10001:' >>/etc/group \
+ && mkdir -p /home/cgnp /runs && chown 10001:10001 /home/cgnp /runs
+COPY --from=build /install/usr/ /usr/
+USER 10001:10001
+WORKDIR /home/cgnp
+# Alive: PID 1 is one of the two programs and neither a zombie nor stopped (the entry
+# point's `health`; it starts no DDS participant).
+HEALTHCHECK --interval=30s --timeout=5s --start-period=10s --retries=3 CMD ["/usr/bin/cgnp-entrypoint", "health"]
 ENTRYPOINT ["/usr/bin/cgnp-entrypoint"]
 CMD ["worker"]

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The build fingerprint (cmake/build_fingerprint.cmake) identifies what decides results and
 # nothing else: a copy of the sources without .git (as an image is built) has the tree's
-# fingerprint; a change of docs, configs, the coordinator or the tests keeps it; a change of
+# fingerprint, with the commit of $CGNP_GIT_COMMIT (the Dockerfile's build argument) or none; a change of docs, configs, the coordinator or the tests keeps it; a change of
 # an evaluator source, of the build type or of the flags changes it.
 #   fingerprint_test.sh SOURCE_DIR
 set -euo pipefail
@@ -28,6 +28,9 @@ copy=$(fingerprint "$work/copy")
 [ -n "$tree" ] || fail "no fingerprint written"
 [ "$tree" = "$copy" ] || fail "a copy without .git has another fingerprint: '$copy', not '$tree'"
 grep -q 'kBuildCommit = "unknown-commit"' "$work/build_info.h" || fail "the copy's commit is not unknown-commit"
+# The image's build argument: the commit shown, the fingerprint kept.
+[ "$(CGNP_GIT_COMMIT=0123456789ab fingerprint "$work/copy")" = "$tree" ] || fail "CGNP_GIT_COMMIT changed the fingerprint"
+grep -q 'kBuildCommit = "0123456789ab"' "$work/build_info.h" || fail "the copy's commit is not \$CGNP_GIT_COMMIT"
 
 echo "more words" >> "$work/copy/README.md"
 echo "more words" >> "$work/copy/docs/ARCHITECTURE.md"
