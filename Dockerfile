@@ -13,7 +13,7 @@
 # host build of the same sources, cmake/build_fingerprint.cmake); the final stage has the
 # runtime libraries, the two stripped programs, the entry point and the configs.
 #
-# Environment: CYCLONEDDS_URI (a DDS config; default: /usr/share/cgnp/dds/lan.xml when
+# Environment: CGNP_GIT_COMMIT (the commit built, when given), CYCLONEDDS_URI (a DDS config; default: /usr/share/cgnp/dds/lan.xml when
 # CGNP_DDS_ADDRESS is set, else loopback, inside the container only), CGNP_DDS_ADDRESS and
 # CGNP_DDS_PEER (for lan.xml), CGNP_THREADS (worker threads), CGNP_DOMAIN (DDS domain).
 ARG CGNP_BASE=debian:bookworm
@@ -24,9 +24,17 @@ COPY scripts/packages.txt /src/scripts/packages.txt
 COPY scripts/lib/setup.sh /src/scripts/lib/setup.sh
 RUN bash -c 'source /src/scripts/lib/setup.sh && cgnp_ensure_packages build' \
  && rm -rf /var/lib/apt/lists/*
-COPY . /src
-# The commit, for the logs only (.dockerignore drops .git): --build-arg CGNP_GIT_COMMIT=...
-ARG CGNP_GIT_COMMIT=""
+# What the two programs are built from, and nothing else: an edit of the tests, the docs or
+# the other scripts rebuilds nothing.
+COPY CMakeLists.txt /src/
+COPY cmake /src/cmake
+COPY idl /src/idl
+COPY common /src/common
+COPY worker /src/worker
+COPY coordinator /src/coordinator
+COPY tools /src/tools
+COPY configs /src/configs
+COPY scripts/container_entrypoint.sh /src/scripts/
 ARG CGNP_BUILD_TYPE=RelWithDebInfo
 RUN cmake -S /src -B /build -DCMAKE_BUILD_TYPE=${CGNP_BUILD_TYPE} -DBUILD_TESTING=OFF >/dev/null \
  && cmake --build /build -j "$(nproc)" --target cgnp-coordinator cgnp-worker \
@@ -41,6 +49,12 @@ RUN bash -c 'source /tmp/cgnp/scripts/lib/setup.sh && cgnp_ensure_packages runti
  && echo 'cgnp:x:10001:' >>/etc/group \
  && mkdir -p /home/cgnp /runs && chown 10001:10001 /home/cgnp /runs
 COPY --from=build /install/usr/ /usr/
+# The commit, for information only (.dockerignore drops .git, and the build fingerprint is
+# made of the sources, flags and toolchain): --build-arg CGNP_GIT_COMMIT=...; here, after the
+# build, so that a new commit of the same sources reuses every layer above.
+ARG CGNP_GIT_COMMIT=""
+LABEL org.opencontainers.image.revision=$CGNP_GIT_COMMIT
+ENV CGNP_GIT_COMMIT=$CGNP_GIT_COMMIT
 USER 10001:10001
 WORKDIR /home/cgnp
 # Alive: PID 1 is one of the two programs and neither a zombie nor stopped (the entry

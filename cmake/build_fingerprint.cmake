@@ -8,8 +8,9 @@
 # of FLAGS (the compile flags and options every file gets: hashed only), so a
 # host build and an image build of the same sources agree, and a change of docs, configs,
 # the coordinator or the tests splits no fleet. The commit is written beside it, for logs
-# only (without git, as in an image: $ENV{CGNP_GIT_COMMIT} if it is hex, the Dockerfile's
-# build argument). OUTPUT is rewritten only when its text changes, so nothing recompiles
+# only (without git: $ENV{CGNP_GIT_COMMIT} if it is hex, else unknown-commit; the image
+# keeps its commit in a label and in its environment instead, so that a new commit of the
+# same sources rebuilds nothing). OUTPUT is rewritten only when its text changes, so nothing recompiles
 # otherwise.
 set(kEvaluatorDirs common/cgnp common/task common/proto common/util worker/sim worker/scenarios)
 
@@ -31,10 +32,10 @@ string(SUBSTRING "${digest}" 0 16 CGNP_EVALUATOR_HASH)
 execute_process(COMMAND git -C "${SOURCE_DIR}" rev-parse --short=12 HEAD
                 OUTPUT_VARIABLE CGNP_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 if(NOT CGNP_GIT_COMMIT AND "$ENV{CGNP_GIT_COMMIT}" MATCHES "^[0-9a-f]+$")
-  set(CGNP_GIT_COMMIT "$ENV{CGNP_GIT_COMMIT}")   # an image: the Dockerfile's build argument
+  set(CGNP_GIT_COMMIT "$ENV{CGNP_GIT_COMMIT}")   # a build from a tarball or a copy
 endif()
 if(NOT CGNP_GIT_COMMIT)
-  set(CGNP_GIT_COMMIT "unknown-commit")   # an image built without it: .dockerignore drops .git
+  set(CGNP_GIT_COMMIT "unknown-commit")   # an image: .dockerignore drops .git
 endif()
 set(CGNP_TOOLCHAIN "${TOOLCHAIN}")
 configure_file("${TEMPLATE}" "${OUTPUT}.new" @ONLY)

@@ -100,6 +100,8 @@ for user in cgnp-worker cgnp-coordinator; do
 done
 [ "$(podman image inspect --format '{{.Config.User}}' "$image")" != "" ] || fail "the image runs as root"
 podman image inspect --format '{{.Config.Healthcheck}}' "$image" | grep -q health || fail "the image has no HEALTHCHECK"
+revision=$(podman image inspect --format '{{index .Config.Labels "org.opencontainers.image.revision"}}' "$image")
+[ "$revision" = "$commit" ] || fail "the image's revision label is '$revision', not '$commit'"
 
 # The run: the smoke network, long enough to kill a worker in the middle. Its networks and
 # scenarios are copied next to it, so that the host and the containers read the same text.
