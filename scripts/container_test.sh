@@ -17,6 +17,7 @@
 #   scripts/container_test.sh [--rebuild-base] [--keep]
 #
 # Host binaries: $CGNP_BIN_DIR, else build/bin (built when missing, scripts/lib/setup.sh).
+# CGNP_TEST_IMAGE=NAME tests that image as it is instead of building one.
 # Exit status: 0 passed, 1 a check failed, 2 bad usage, 77 missing tools or a container
 # engine that cannot start containers here (the message names what to install or set).
 set -euo pipefail
@@ -80,13 +81,20 @@ with values this host allows (nofile at most 'ulimit -Hn' = $(ulimit -Hn); nproc
   esac
 fi
 
-# 2. The image.
-step "image: podman build --format docker -t $image"
-start=$SECONDS
-commit=$(git -C "$CGNP_ROOT" rev-parse --short=12 HEAD 2>/dev/null || true)
-podman build --quiet --format docker --build-arg "CGNP_GIT_COMMIT=$commit" -t "$image" "$CGNP_ROOT" >"$work/build.log" 2>&1 \
-  || { tail -30 "$work/build.log" >&2; fail "podman build (log above)"; }
-step "image: built in $((SECONDS - start)) s, $(podman image inspect --format '{{.Size}}' "$image") bytes"
+# 2. The image ($CGNP_TEST_IMAGE: that image as it is, no build).
+if [ -n "${CGNP_TEST_IMAGE:-}" ]; then
+  image=$CGNP_TEST_IMAGE
+  step "image: $image as it is (CGNP_TEST_IMAGE)"
+else
+  step "image: podman build --format docker -t $image"
+  start=$SECONDS
+  commit=$(git -C "$CGNP_ROOT" rev-parse --short=12 HEAD 2>/dev/null || true)
+  podman build --quiet --format docker --build-arg "CGNP_GIT_COMMIT=$commit" -t "$image" "$CGNP_ROOT" >"$work/build.log" 2>&1 \
+    || { tail -30 "$work/build.log" >&2; fail "podman build (log above)"; }
+  step "image: built in $((SECONDS - start)) s, $(podman image inspect --format '{{.Size}}' "$image") bytes"
+  revision=$(podman image inspect --format '{{index .Config.Labels "org.opencontainers.image.revision"}}' "$image")
+  [ "$revision" = "$commit" ] || fail "the image's revision label is '$revision', not '$commit'"
+fi
 
 bin=$(cgnp_binaries)
 [ -x "$bin/cgnp-coordinator" ] && [ -x "$bin/cgnp-worker" ] || fail "no host build in $bin"
@@ -100,8 +108,6 @@ for user in cgnp-worker cgnp-coordinator; do
 done
 [ "$(podman image inspect --format '{{.Config.User}}' "$image")" != "" ] || fail "the image runs as root"
 podman image inspect --format '{{.Config.Healthcheck}}' "$image" | grep -q health || fail "the image has no HEALTHCHECK"
-revision=$(podman image inspect --format '{{index .Config.Labels "org.opencontainers.image.revision"}}' "$image")
-[ "$revision" = "$commit" ] || fail "the image's revision label is '$revision', not '$commit'"
 
 # The run: the smoke network, long enough to kill a worker in the middle. Its networks and
 # scenarios are copied next to it, so that the host and the containers read the same text.
@@ -115,7 +121,7 @@ network: "networks/goal_defending.textproto"
 scenario: "scenarios/smoke_goal_defending.textproto"
 seed: 3
 evaluation_seed: 7
-ga { population: 24 generations: 10 p_crossover: 0.6 p_mutation: 0.08 }
+ga { population: 32 generations: 40 p_crossover: 0.6 p_mutation: 0.08 }
 hill_climbing { top_fraction: 0.125 max_rounds: 2 }
 EOF
 chmod -R a+rX "$cfg"
@@ -127,7 +133,8 @@ start=$SECONDS
 step "reference: $((SECONDS - start)) s"
 
 # normalised OUT: best.textproto, generations.csv without its seconds column, summary.json
-# without wall_seconds, workers_seen and dispatch (tests/support/normalised_outputs.h).
+# without wall_seconds, workers_seen and dispatch (tests/support/normalised_outputs.h), nor
+# config_path (the containers read the config at /cfg; its content hash stays).
 normalised() {
   python3 - "$1" <<'EOF'
 import csv, json, sys
@@ -138,7 +145,7 @@ keep = [i for i, name in enumerate(rows[0]) if name != "seconds"]
 for row in rows:
     print(",".join(row[i] for i in keep))
 summary = json.load(open(out + "/summary.json"))
-for key in ("wall_seconds", "workers_seen", "dispatch"):
+for key in ("wall_seconds", "workers_seen", "dispatch", "config_path"):
     summary.pop(key, None)
 print(json.dumps(summary, sort_keys=True, indent=1))
 EOF
@@ -150,12 +157,23 @@ same_as_in_process() {
   step "$2: best network, generations.csv and summary equal the in-process run's"
 }
 # generations_done OUT: rows of generations.csv written so far.
-generations_done() { local n; n=$(wc -l <"$1/generations.csv" 2>/dev/null || echo 1); echo $((n - 1)); }
-# wait_generations OUT N CONTAINER-OR-PID: until N generations are written or the run ends.
-wait_generations() {
+generations_done() {
+  local n=1
+  [ -f "$1/generations.csv" ] && n=$(wc -l <"$1/generations.csv")
+  echo $((n - 1))
+}
+# ga_generation CONTAINER: the last GA generation its coordinator's progress lines show
+# (generations.csv is written at the end).
+ga_generation() {
+  local g
+  g=$(podman logs "$1" 2>&1 | grep -oE '^ga +[0-9]+/' | tail -1 | grep -oE '[0-9]+' || true)
+  echo "${g:-0}"
+}
+# wait_generation CONTAINER N: until its coordinator is at GA generation N.
+wait_generation() {
   local deadline=$((SECONDS + 600))
-  while [ "$(generations_done "$1")" -lt "$2" ]; do
-    [ $SECONDS -lt $deadline ] || fail "no generation $2 in $1 after 600 s"
+  while [ "$(ga_generation "$1")" -lt "$2" ]; do
+    [ $SECONDS -lt $deadline ] || fail "$1: no GA generation $2 after 600 s"
     sleep 0.2
   done
 }
@@ -165,16 +183,20 @@ step "pod: podman pod create --network none; coordinator + 2 workers, one killed
 start=$SECONDS
 podman pod create --network none --name "$pod" >/dev/null
 run_in_pod() { podman run -d --pod "$pod" -v "$cfg:/cfg:ro" -v "$work/out:/runs" "$@"; }
-run_in_pod --name "$pod-coordinator" "$image" coordinator train --config /cfg/run.textproto --out /runs/pod >/dev/null
 run_in_pod --name "$pod-w1" "$image" --threads 1 --worker-id pod-w1 >/dev/null   # bare flags: the worker's
 run_in_pod --name "$pod-w2" --user 65534 --read-only "$image" worker --threads 1 --worker-id pod-w2 >/dev/null
-wait_generations "$work/out/pod" 3
 podman healthcheck run "$pod-w2" >/dev/null || fail "the healthcheck of a running worker failed"
+run_in_pod --name "$pod-coordinator" "$image" coordinator train --config /cfg/run.textproto --out /runs/pod >/dev/null
+wait_generation "$pod-coordinator" 5
 podman kill "$pod-w2" >/dev/null
-step "pod: worker pod-w2 killed after generation $(generations_done "$work/out/pod")"
+step "pod: worker pod-w2 killed at GA generation $(ga_generation "$pod-coordinator") of 40"
 status=$(podman wait "$pod-coordinator")
 podman logs "$pod-coordinator" >"$work/pod-coordinator.log" 2>&1 || true
 [ "$status" = 0 ] || { tail -20 "$work/pod-coordinator.log" >&2; fail "the pod's coordinator exited $status"; }
+grep -q 'worker pod-w2 joined' "$work/pod-coordinator.log" || fail "pod-w2 never joined the run"
+gone=$(grep -o 'worker pod-w2 is gone; its [0-9]* tasks go to others' "$work/pod-coordinator.log") \
+  || fail "the coordinator did not see pod-w2 go"
+step "pod: coordinator: $gone"
 podman logs "$pod-w1" >"$work/pod-w1.log" 2>&1 || true
 step "pod: run done in $((SECONDS - start)) s"
 same_as_in_process "$work/out/pod" pod
@@ -213,7 +235,7 @@ refused=0
 timeout 20 "$bin/cgnp-coordinator" train --config "$cfg/run.textproto" --out "$work/out/refused" --domain "$domain" \
   --dds-config "$CGNP_ROOT/configs/dds/loopback.xml" >"$work/refused.log" 2>&1 || refused=$?
 podman rm -f "cgnp-bad-$tag" >/dev/null
-grep 'another toolchain' "$work/refused.log" | grep -q 'differs' \
+grep -q 'another toolchain" differs from' "$work/refused.log" \
   || { tail -20 "$work/refused.log" >&2; fail "the coordinator logged no refusal of the other fingerprint"; }
 [ "$(generations_done "$work/out/refused")" = 0 ] || fail "the coordinator used a worker of another fingerprint"
 step "fingerprint: refused ($(grep -i -m1 'another toolchain' "$work/refused.log" | cut -c1-160)); coordinator stopped with status $refused"
