@@ -52,7 +52,10 @@ COPY --from=build /install/usr/ /usr/
 # The commit, for information only (.dockerignore drops .git, and the build fingerprint is
 # made of the sources, flags and toolchain): --build-arg CGNP_GIT_COMMIT=...; here, after the
 # build, so that a new commit of the same sources reuses every layer above.
+# The RUN makes the layers below depend on its value: podman 4.3 (buildah) reuses a cached
+# LABEL or ENV of an ARG whose value changed.
 ARG CGNP_GIT_COMMIT=""
+RUN printf '%s\n' "$CGNP_GIT_COMMIT" >/usr/share/cgnp/commit
 LABEL org.opencontainers.image.revision=$CGNP_GIT_COMMIT
 ENV CGNP_GIT_COMMIT=$CGNP_GIT_COMMIT
 USER 10001:10001

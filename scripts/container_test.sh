@@ -54,6 +54,14 @@ cleanup() {
 }
 trap cleanup EXIT
 
+conf="/etc/containers/containers.conf (or ~/.config/containers/containers.conf)"
+if ! info=$(podman info 2>&1 >/dev/null); then
+  skip "podman does not work here ($info). Where its OCI runtime is missing or fails (crun here), set, in $conf:
+  [engine]
+  runtime = \"runc\"
+(and apt-get install runc)"
+fi
+
 # 1. The base image.
 if [ "$rebuild_base" = 1 ] || ! podman image exists debian:bookworm; then
   step "base: mmdebstrap --variant=apt bookworm (this machine's apt sources)"
@@ -66,7 +74,6 @@ fi
 
 # Can this engine start a container at all? Name the host setting when it cannot.
 if ! probe=$(podman run --rm --network none debian:bookworm true 2>&1); then
-  conf="/etc/containers/containers.conf (or ~/.config/containers/containers.conf)"
   case "$probe" in
     *rlimit*)
       skip "podman cannot set the containers' rlimits here ($probe). Set, in $conf:
