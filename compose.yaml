@@ -7,8 +7,8 @@
 #   docker-compose up --exit-code-from coordinator; docker-compose down
 #
 # `up` returns with the coordinator's exit status once the run ends (docker-compose stops the
-# workers then; podman-compose 1.0.3 leaves them running until `down`). The outputs land in
-# ./runs/compose-smoke.
+# workers then; podman-compose 1.0.3 leaves them running until `down`, and its `down` leaves
+# the network, <folder>_cgnp, for `podman network rm`). The outputs land in ./runs/compose-smoke.
 #
 # One image, built once, by the coordinator's service; the workers use it by name. DDS:
 # configs/dds/lan.xml with multicast off; each container takes its own address on the
