@@ -59,19 +59,26 @@ target_include_directories(cgnp_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cgnp_report PUBLIC cgnp_training cgnp_render PkgConfig::CAIRO)
 
 # The web dashboard: its pages compiled in, served by cpp-httplib (Debian's
-# libcpp-httplib-dev), the runs read through run_outputs/ and cgnp_progress.
+# libcpp-httplib-dev), the runs read through run_outputs/ and cgnp_progress, their curves
+# through cgnp_generation, the workers through cgnp_worker_status.
 add_library(cgnp_dashboard STATIC
+  dashboard/app_script.cc
   dashboard/dashboard_command.cc
+  dashboard/domain_readers.cc
   dashboard/http_server.cc
   dashboard/listen_address.cc
   dashboard/live_history.cc
+  dashboard/live_runs.cc
   dashboard/pages.cc
   dashboard/routes.cc
   dashboard/run_folders.cc
   dashboard/runs_json.cc
+  dashboard/seed_overlay.cc
+  dashboard/worker_table.cc
 )
 target_include_directories(cgnp_dashboard PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cgnp_dashboard PUBLIC cgnp_training PRIVATE PkgConfig::HTTPLIB)
+# cgnp_report for its spread over seeds (report/seed_summary.h), which the overlay reuses.
+target_link_libraries(cgnp_dashboard PUBLIC cgnp_training cgnp_report PRIVATE PkgConfig::HTTPLIB)
 
 add_executable(cgnp-coordinator
   main.cc

@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include "dds/dds_config.h"
+#include "dds/messages.h"
 #include "dds/topics.h"
 
 namespace cgnp {
@@ -14,6 +15,8 @@ DdsTraining::DdsTraining(const TrainingPlan& plan, const TrainOptions& options, 
   participant_ = dds::CreateParticipant(options.domain);
   progress_topic_ = dds::CreateTopic(participant_.get(), dds::TopicKind::kProgress);
   progress_writer_ = dds::CreateWriter(participant_.get(), progress_topic_.get(), dds::TopicKind::kProgress);
+  generation_topic_ = dds::CreateTopic(participant_.get(), dds::TopicKind::kGeneration);
+  generation_writer_ = dds::CreateWriter(participant_.get(), generation_topic_.get(), dds::TopicKind::kGeneration);
   dispatcher_ = std::make_unique<DdsDispatcher>(participant_.get(), plan.definition, plan.config.dispatch(), interrupted);
   spdlog::info("DDS domain {}; tasks go to every matching worker on it", options.domain);
   if (const double fraction = plan.config.dispatch().verify_fraction(); fraction > 0) {
@@ -46,9 +49,23 @@ void DdsTraining::Report(const dds::Progress& progress) {
   published.worker_samples_dropped = dispatcher_ ? dispatcher_->worker_samples_dropped() : 0;
   try {
     dds::Write(progress_writer_.get(), published);
+    PublishGeneration(published);
   } catch (const std::exception& e) {
     spdlog::warn("publishing progress: {}", e.what());
   }
+}
+
+// Every ga and hill_climbing record is a new row of generations.csv (the trainer reports
+// right after adding it): the same numbers, for curves.
+void DdsTraining::PublishGeneration(const dds::Progress& published) {
+  if (published.phase != "ga" && published.phase != "hill_climbing") return;
+  dds::Write(generation_writer_.get(), dds::GenerationMsg{.run_id = published.run_id,
+                                                          .generation = published.generation,
+                                                          .phase = published.phase,
+                                                          .best = published.best,
+                                                          .mean = published.mean,
+                                                          .min = published.min,
+                                                          .evaluations = published.evaluations_done});
 }
 
 }  // namespace cgnp

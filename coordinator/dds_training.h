@@ -17,7 +17,8 @@ namespace cgnp {
 // Everything a run over DDS needs besides the trainer: the participant (on the chosen DDS
 // config, loopback by default), the dispatcher, local workers when asked for, and the run's
 // progress on the cgnp_progress topic (durable, so a monitor started late sees it at once),
-// also passed on to the console.
+// also passed on to the console, and each generation on cgnp_generation (durable too, one
+// instance per generation, so a dashboard started late draws the whole curve).
 class DdsTraining : public ProgressSink {
  public:
   DdsTraining(const TrainingPlan& plan, const TrainOptions& options, const std::atomic<bool>* interrupted,
@@ -29,10 +30,14 @@ class DdsTraining : public ProgressSink {
   void Report(const dds::Progress& progress) override;
 
  private:
+  // Publishes a generation's record (ga or hill_climbing) on cgnp_generation too.
+  void PublishGeneration(const dds::Progress& published);
+
   std::string name_;
   ProgressSink* console_;
   dds::Entity participant_;
   dds::Entity progress_topic_, progress_writer_;
+  dds::Entity generation_topic_, generation_writer_;
   std::unique_ptr<DdsDispatcher> dispatcher_;
   std::unique_ptr<ResultVerifier> verifier_;
   std::unique_ptr<LocalWorkers> local_workers_;

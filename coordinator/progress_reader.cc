@@ -13,8 +13,10 @@ ProgressReader::ProgressReader(int domain)
 
 std::vector<dds::Progress> ProgressReader::Take() { return dds::TakeProgress(reader_.get()); }
 
-std::string ProgressReader::WriterOf(const dds::Progress& record) const {
-  return dds::GuidHex(dds::WriterParticipant(reader_.get(), record.publication_handle));
+std::string ProgressReader::WriterOf(const dds::Progress& record) const { return dds::GuidHex(ParticipantOf(record)); }
+
+std::string ProgressReader::ParticipantOf(const dds::Progress& record) const {
+  return dds::WriterParticipant(reader_.get(), record.publication_handle);
 }
 
 }  // namespace cgnp

@@ -24,6 +24,12 @@ class ProgressReader {
 
   // The GUID (first 8 bytes, hex) of the participant that wrote `record`.
   std::string WriterOf(const dds::Progress& record) const;
+  // Its whole GUID (dds::GuidText), "" once that writer is gone: what binds a run's other
+  // topics to its coordinator.
+  std::string ParticipantOf(const dds::Progress& record) const;
+
+  // The reader's participant, for other readers of the same monitor.
+  dds_entity_t participant() const { return participant_.get(); }
 
  private:
   dds::Entity participant_;

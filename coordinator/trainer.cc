@@ -89,8 +89,10 @@ void Trainer::Report(const std::string& phase, int generation, const std::vector
   r.generations = plan_.config.ga().generations();
   double sum = 0;
   r.best = -INFINITY;
+  r.min = INFINITY;
   for (const Individual& i : individuals) {
     r.best = std::max(r.best, i.fitness);
+    r.min = std::min(r.min, i.fitness);
     sum += i.fitness;
   }
   r.mean = individuals.empty() ? 0 : sum / individuals.size();

@@ -106,14 +106,16 @@ target_compile_definitions(cgnp_coordinator_tests PRIVATE CGNP_SOURCE_DIR="${PRO
 gtest_discover_tests(cgnp_coordinator_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit TIMEOUT 120)
 
 # Unit tests of the dashboard (tests/coordinator/dashboard mirrors coordinator/dashboard): its
-# JSON from run folders and progress records, its flags, and its HTTP server on 127.0.0.1 (a
-# port the system picks) in this process. No DDS.
+# JSON from run folders, progress records, generations and worker statuses, its flags, and
+# its HTTP server on 127.0.0.1 (a port the system picks) in this process. No DDS.
 add_executable(cgnp_dashboard_tests
   coordinator/dashboard/http_server_test.cc
   coordinator/dashboard/listen_address_test.cc
   coordinator/dashboard/live_history_test.cc
   coordinator/dashboard/run_folders_test.cc
   coordinator/dashboard/runs_json_test.cc
+  coordinator/dashboard/seed_overlay_test.cc
+  coordinator/dashboard/worker_table_test.cc
 )
 target_link_libraries(cgnp_dashboard_tests PRIVATE cgnp_dashboard cgnp_test_support PkgConfig::HTTPLIB GTest::gtest_main)
 gtest_discover_tests(cgnp_dashboard_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit TIMEOUT 60)

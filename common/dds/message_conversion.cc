@@ -71,6 +71,16 @@ cgnp_Progress ToIdl(const Progress& m) {
                        .worker_samples_dropped = m.worker_samples_dropped};
 }
 
+cgnp_GenerationStats ToIdl(const GenerationMsg& m) {
+  return cgnp_GenerationStats{.run_id = Str(m.run_id),
+                              .generation = m.generation,
+                              .phase = Str(m.phase),
+                              .best = m.best,
+                              .mean = m.mean,
+                              .min = m.min,
+                              .evaluations = m.evaluations};
+}
+
 IdlTaskBatch::IdlTaskBatch(const TaskBatchMsg& msg) : tasks_(msg.tasks.size()) {
   for (size_t i = 0; i < tasks_.size(); ++i)
     tasks_[i] = cgnp_Task{.task_id = msg.tasks[i].task_id,
@@ -173,6 +183,22 @@ Progress FromIdl(const cgnp_Progress& s, const dds_sample_info_t& info) {
     m.message = Text(s.message);
     m.samples_dropped = s.samples_dropped;
     m.worker_samples_dropped = s.worker_samples_dropped;
+  }
+  return m;
+}
+
+GenerationMsg FromIdl(const cgnp_GenerationStats& s, const dds_sample_info_t& info) {
+  GenerationMsg m;
+  m.run_id = Text(s.run_id);
+  m.generation = s.generation;
+  m.alive = Alive(info);
+  m.publication_handle = info.publication_handle;
+  if (info.valid_data) {
+    m.phase = Text(s.phase);
+    m.best = s.best;
+    m.mean = s.mean;
+    m.min = s.min;
+    m.evaluations = s.evaluations;
   }
   return m;
 }

@@ -27,6 +27,7 @@ namespace cgnp::dds {
 cgnp_RunDefinition ToIdl(const RunDefinitionMsg& msg);
 cgnp_WorkerStatus ToIdl(const WorkerStatusMsg& msg);
 cgnp_Progress ToIdl(const Progress& progress);
+cgnp_GenerationStats ToIdl(const GenerationMsg& msg);
 
 class IdlTaskBatch {
  public:
@@ -58,6 +59,7 @@ TaskBatchMsg FromIdl(const cgnp_TaskBatch& s, const dds_sample_info_t& info);
 ResultBatchMsg FromIdl(const cgnp_ResultBatch& s, const dds_sample_info_t& info);
 WorkerStatusMsg FromIdl(const cgnp_WorkerStatus& s, const dds_sample_info_t& info);
 Progress FromIdl(const cgnp_Progress& s, const dds_sample_info_t& info);
+GenerationMsg FromIdl(const cgnp_GenerationStats& s, const dds_sample_info_t& info);
 
 }  // namespace cgnp::dds
 

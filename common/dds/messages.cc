@@ -59,6 +59,11 @@ void Write(dds_entity_t writer, const Progress& progress) {
   CheckWrite(dds_write(writer, &s));
 }
 
+void Write(dds_entity_t writer, const GenerationMsg& msg) {
+  const cgnp_GenerationStats s = ToIdl(msg);
+  CheckWrite(dds_write(writer, &s));
+}
+
 void Dispose(dds_entity_t writer, const WorkerStatusMsg& msg) {
   const cgnp_WorkerStatus s = ToIdl(msg);
   CheckWrite(dds_writedispose(writer, &s));
@@ -88,6 +93,10 @@ std::vector<WorkerStatusMsg> TakeWorkerStatus(dds_entity_t reader) {
 
 std::vector<Progress> TakeProgress(dds_entity_t reader) {
   return Drain<cgnp_Progress, Progress>(reader, StateChanges::kKeep);
+}
+
+std::vector<GenerationMsg> TakeGenerations(dds_entity_t reader) {
+  return Drain<cgnp_GenerationStats, GenerationMsg>(reader, StateChanges::kDrop);
 }
 
 }  // namespace cgnp::dds

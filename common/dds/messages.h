@@ -94,12 +94,29 @@ struct WorkerStatusMsg {
   bool operator==(const WorkerStatusMsg&) const = default;
 };
 
+// One generation or hill-climbing round of a run (cgnp_generation), for curves: what the
+// run's generations.csv row says, as the coordinator publishes it at each row.
+struct GenerationMsg {
+  std::string run_id = {};
+  int generation = 0;            // GA generation, or G + hill-climbing round
+  std::string phase = {};        // ga, hill_climbing
+  double best = 0;
+  double mean = 0;
+  double min = 0;
+  std::uint64_t evaluations = 0;
+  bool alive = true;
+  dds_instance_handle_t publication_handle = 0;   // of the writer that sent it (sample info)
+
+  bool operator==(const GenerationMsg&) const = default;
+};
+
 // Each Write throws std::runtime_error when Cyclone refuses the sample.
 void Write(dds_entity_t writer, const RunDefinitionMsg& msg);
 void Write(dds_entity_t writer, const TaskBatchMsg& msg);
 void Write(dds_entity_t writer, const ResultBatchMsg& msg);
 void Write(dds_entity_t writer, const WorkerStatusMsg& msg);
 void Write(dds_entity_t writer, const Progress& progress);
+void Write(dds_entity_t writer, const GenerationMsg& msg);
 
 // Disposes the keyed instance named by the message's key.
 void Dispose(dds_entity_t writer, const WorkerStatusMsg& msg);
@@ -110,6 +127,8 @@ std::vector<TaskBatchMsg> TakeTaskBatches(dds_entity_t reader);
 std::vector<ResultBatchMsg> TakeResultBatches(dds_entity_t reader);
 std::vector<WorkerStatusMsg> TakeWorkerStatus(dds_entity_t reader);
 std::vector<Progress> TakeProgress(dds_entity_t reader);
+// Samples with data only: a generation's instance going away says nothing a curve needs.
+std::vector<GenerationMsg> TakeGenerations(dds_entity_t reader);
 
 }  // namespace cgnp::dds
 

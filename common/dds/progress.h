@@ -19,6 +19,9 @@ struct Progress {
   int generations = 0;          // G
   double best = 0;
   double mean = 0;
+  // The generation's worst: not on cgnp_progress (whose type stays as it was), but on
+  // cgnp_generation, which the DDS publisher writes from each ga and hill_climbing record.
+  double min = 0;
   std::uint64_t evaluations_done = 0;
   std::uint64_t evaluations_total = 0;   // P x (G + 1), the GA's share
   int workers_alive = 0;

@@ -22,6 +22,7 @@ const dds_topic_descriptor_t* Descriptor(TopicKind kind) {
     case TopicKind::kResults: return &cgnp_ResultBatch_desc;
     case TopicKind::kWorkerStatus: return &cgnp_WorkerStatus_desc;
     case TopicKind::kProgress: return &cgnp_Progress_desc;
+    case TopicKind::kGeneration: return &cgnp_GenerationStats_desc;
   }
   return nullptr;
 }
@@ -38,6 +39,13 @@ Qos QosFor(TopicKind kind) {
       dds_qset_durability(qos.get(), DDS_DURABILITY_TRANSIENT_LOCAL);
       dds_qset_history(qos.get(), DDS_HISTORY_KEEP_LAST, 1);
       break;
+    case TopicKind::kGeneration:
+      // History: one instance per generation, each kept for readers that join later, so
+      // that they get the whole curve; bounded (topics.h).
+      dds_qset_durability(qos.get(), DDS_DURABILITY_TRANSIENT_LOCAL);
+      dds_qset_history(qos.get(), DDS_HISTORY_KEEP_LAST, 1);
+      dds_qset_resource_limits(qos.get(), kMaxGenerationInstances, kMaxGenerationInstances, 1);
+      break;
     case TopicKind::kTasks:
     case TopicKind::kResults:
       // Work: every sample matters and none may be overwritten; the coordinator's flow
@@ -51,10 +59,20 @@ Qos QosFor(TopicKind kind) {
 }
 
 // Bounds the samples of a reader: in all, and per instance (at least `depth`, which the
-// history keeps of each).
+// history keeps of each). The bounds the topic's QoS has (cgnp_generation's) stay, the
+// samples per instance raised to `depth`.
 void LimitSamples(dds_qos_t* qos, int max_samples, int depth) {
-  if (max_samples <= 0) return;
-  dds_qset_resource_limits(qos, max_samples, DDS_LENGTH_UNLIMITED, depth > 0 ? std::min(depth, max_samples) : max_samples);
+  int32_t samples = DDS_LENGTH_UNLIMITED, instances = DDS_LENGTH_UNLIMITED, per_instance = DDS_LENGTH_UNLIMITED;
+  dds_qget_resource_limits(qos, &samples, &instances, &per_instance);
+  if (max_samples > 0) {
+    samples = max_samples;
+    per_instance = depth > 0 ? std::min(depth, max_samples) : max_samples;
+  } else if (depth > 0 && per_instance != DDS_LENGTH_UNLIMITED) {
+    per_instance = depth;
+  } else {
+    return;
+  }
+  dds_qset_resource_limits(qos, samples, instances, per_instance);
 }
 
 }  // namespace
@@ -66,6 +84,7 @@ const char* TopicName(TopicKind kind) {
     case TopicKind::kResults: return "cgnp_results";
     case TopicKind::kWorkerStatus: return "cgnp_worker_status";
     case TopicKind::kProgress: return "cgnp_progress";
+    case TopicKind::kGeneration: return "cgnp_generation";
   }
   return "?";
 }

@@ -8,7 +8,14 @@
 namespace cgnp::dds {
 
 // The trainer's topics (idl/cgnp.idl); names and QoS are documented in idl/README.md.
-enum class TopicKind { kRunDefinition, kTasks, kResults, kWorkerStatus, kProgress };
+enum class TopicKind { kRunDefinition, kTasks, kResults, kWorkerStatus, kProgress, kGeneration };
+
+// The instances (generations and hill-climbing rounds) a cgnp_generation writer or reader
+// holds at most: what the largest run a config allows has (ga.generations and
+// hill_climbing.max_rounds are at most 100000 each, plus generation 0), so that the
+// coordinator's writer never reaches it, while a reader's memory stays bounded whatever
+// others on the domain write.
+inline constexpr int kMaxGenerationInstances = 200001;
 
 const char* TopicName(TopicKind kind);
 

@@ -15,7 +15,7 @@ namespace cgnp {
 std::string RunsPage(const std::string& asset_query);
 std::string RunPage(const std::string& asset_query);
 
-std::string_view AppScript();    // /app.js
+std::string_view AppScript();    // /app.js (app_script.cc)
 std::string_view StyleSheet();   // /style.css
 
 }  // namespace cgnp

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "dashboard/seed_overlay.h"
+
 namespace cgnp {
 namespace {
 
@@ -11,12 +13,13 @@ using nlohmann::json;
 constexpr char kFolderPrefix[] = "folder/";
 constexpr char kDdsPrefix[] = "dds/";
 
+bool IsSeedFolder(const std::filesystem::path& dir) { return dir.filename().string().rfind("seed_", 0) == 0; }
+
 // A run without a summary has no config name on disk: its folder says which stage it is,
 // the parent's for a seed of `train --seeds` (seed_<S>).
 std::string StageOfFolder(const FolderRun& run) {
   const std::filesystem::path dir(run.dir);
-  const std::string last = dir.filename().string();
-  return last.rfind("seed_", 0) == 0 ? dir.parent_path().filename().string() : last;
+  return (IsSeedFolder(dir) ? dir.parent_path() : dir).filename().string();
 }
 
 double BestOfRows(const std::vector<GenerationRow>& rows) {
@@ -87,12 +90,59 @@ json FolderCurve(const FolderRun& run) {
   return curve;
 }
 
-json LiveCurve(const LiveHistory* history, const std::string& run_id) {
+std::vector<LivePoint> LivePoints(const LiveHistory* history, const std::string& run_id) {
+  return history == nullptr ? std::vector<LivePoint>{} : history->Points(run_id);
+}
+
+json LiveCurve(const std::vector<LivePoint>& points) {
   json curve = json::array();
-  if (history == nullptr) return curve;
-  for (const LivePoint& p : history->Points(run_id))
-    curve.push_back({{"generation", p.generation}, {"max", p.best}, {"mean", p.mean}});
+  for (const LivePoint& p : points)
+    curve.push_back({{"generation", p.generation}, {"max", p.max}, {"mean", p.mean}, {"min", p.min}});
   return curve;
+}
+
+json WorkersJson(const std::vector<WorkerRow>& workers) {
+  json list = json::array();
+  for (const WorkerRow& w : workers)
+    list.push_back({{"id", w.id}, {"host", w.host}, {"threads", w.threads}, {"capacity", w.capacity},
+                    {"in_hand", w.in_hand}, {"tasks_done", w.tasks_done}, {"tasks_per_s", w.tasks_per_s},
+                    {"alive", w.alive}, {"usable", w.usable}, {"last_seen_s", w.last_seen_s},
+                    {"samples_dropped", w.samples_dropped}, {"quarantined", nullptr}});
+  return list;
+}
+
+// The folder whose seed_<S> folders are `run`'s seed group: its parent for a seed, itself
+// otherwise (a stage's folder, beside its seeds).
+std::filesystem::path SeedParent(const FolderRun& run) {
+  const std::filesystem::path dir(run.dir);
+  return IsSeedFolder(dir) ? dir.parent_path() : dir;
+}
+
+SeedCurve FolderSeed(const FolderRun& run) {
+  SeedCurve seed{kFolderPrefix + run.name, run.name, {}};
+  for (const GenerationRow& r : run.rows) seed.best.emplace_back(r.generation, r.max);
+  return seed;
+}
+
+json FolderSeeds(const DashboardView& view, const FolderRun& run) {
+  const std::filesystem::path parent = SeedParent(run);
+  std::vector<SeedCurve> seeds;
+  for (const FolderRun& other : view.folders) {
+    const std::filesystem::path dir(other.dir);
+    if (IsSeedFolder(dir) && dir.parent_path() == parent) seeds.push_back(FolderSeed(other));
+  }
+  return SeedOverlay(seeds);
+}
+
+json LiveSeeds(const DashboardView& view, const dds::Progress& run) {
+  std::vector<SeedCurve> seeds;
+  for (const auto& [id, p] : view.live) {
+    if (p.name != run.name) continue;
+    SeedCurve seed{kDdsPrefix + id, id, {}};
+    for (const LivePoint& point : LivePoints(view.history, id)) seed.best.emplace_back(point.generation, point.max);
+    seeds.push_back(std::move(seed));
+  }
+  return SeedOverlay(seeds);
 }
 
 bool StartsWith(const std::string& text, const std::string& prefix) { return text.rfind(prefix, 0) == 0; }
@@ -110,10 +160,14 @@ std::optional<json> RunJson(const DashboardView& view, const std::string& id) {
   if (StartsWith(id, kFolderPrefix)) {
     const std::string name = id.substr(sizeof kFolderPrefix - 1);
     for (const FolderRun& run : view.folders)
-      if (run.name == name) return json{{"run", FolderRow(run)}, {"curve", FolderCurve(run)}};
+      if (run.name == name)
+        return json{{"run", FolderRow(run)}, {"curve", FolderCurve(run)}, {"workers", nullptr},
+                    {"seeds", FolderSeeds(view, run)}};
   } else if (StartsWith(id, kDdsPrefix)) {
     const auto it = view.live.find(id.substr(sizeof kDdsPrefix - 1));
-    if (it != view.live.end()) return json{{"run", LiveRow(it->second)}, {"curve", LiveCurve(view.history, it->first)}};
+    if (it != view.live.end())
+      return json{{"run", LiveRow(it->second)}, {"curve", LiveCurve(LivePoints(view.history, it->first))},
+                  {"workers", WorkersJson(view.workers)}, {"seeds", LiveSeeds(view, it->second)}};
   }
   return std::nullopt;
 }

@@ -10,6 +10,7 @@
 
 #include "dashboard/live_history.h"
 #include "dashboard/run_folders.h"
+#include "dashboard/worker_table.h"
 #include "dds/progress.h"
 
 namespace cgnp {
@@ -28,14 +29,22 @@ struct DashboardView {
   std::vector<FolderRun> folders;
   std::map<std::string, dds::Progress> live;   // by run id, as its first writer tells it (ProgressTable::runs)
   const LiveHistory* history = nullptr;
+  std::vector<WorkerRow> workers = {};         // every worker on the domain
 };
 
 // GET /api/runs: {"runs": [row, ...]}, folders by name, then live runs by id.
 nlohmann::json RunsJson(const DashboardView& view);
 
-// GET /api/run?id=ID: {"run": row, "curve": [{generation, max, mean, min}, ...]}, the curve
-// from generations.csv (or the checkpoint's rows) for a folder, from the records seen for a
-// live run (max is the best; a live run has no min). None for an unknown id.
+// GET /api/run?id=ID: {"run": row, "curve": [{generation, max, mean, min}, ...], "workers":
+// [...], "seeds": SeedOverlay}. The curve is generations.csv (or the checkpoint's rows) for
+// a folder, the run's cgnp_generation samples for a live run (LiveHistory). The workers, for
+// a live run only (null for a folder), are every worker on the domain, which serves every
+// run: {id, host, threads, capacity, in_hand, tasks_done, tasks_per_s, alive, usable,
+// last_seen_s, samples_dropped, quarantined}, quarantined null (the coordinator's own
+// judgement, on no topic). The seeds are the runs of the same `train --seeds` stage with
+// their spread (seed_overlay.h), null for a run alone: for a folder, the seed_<S> folders
+// beside it (or below it, for the stage's folder, where the chosen seed's files are copied);
+// for a live run, the live runs of the same stage (config name). None for an unknown id.
 std::optional<nlohmann::json> RunJson(const DashboardView& view, const std::string& id);
 
 }  // namespace cgnp

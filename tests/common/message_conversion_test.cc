@@ -67,6 +67,18 @@ TEST(MessageConversionTest, ProgressRoundTrips) {
   EXPECT_EQ(FromIdl(ToIdl(m), Info()), m);
 }
 
+TEST(MessageConversionTest, GenerationRoundTrips) {
+  const GenerationMsg m{.run_id = "run-1",
+                        .generation = 42,
+                        .phase = "hill_climbing",
+                        .best = 0.75,
+                        .mean = -0.5,
+                        .min = -1e300,
+                        .evaluations = 123456789012ull,
+                        .publication_handle = 42};
+  EXPECT_EQ(FromIdl(ToIdl(m), Info()), m);
+}
+
 TEST(MessageConversionTest, AKeyOnlySampleGivesTheKeyAndLivelinessOnly) {
   WorkerStatusMsg status{"worker:1", "host", 1, 2, 3, 4, 5, "build", 2, true, 0};
   const WorkerStatusMsg gone = FromIdl(ToIdl(status), Info(false, DDS_IST_NOT_ALIVE_DISPOSED, 9));

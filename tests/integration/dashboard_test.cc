@@ -1,20 +1,30 @@
 // `cgnp-coordinator dashboard` as a real process on 127.0.0.1 (a port the system picks),
 // fetched over HTTP: a run trained in-process shows in the runs JSON with the values of its
 // summary.json and its generations.csv as its curve; a run trained over DDS shows live, its
-// curve gaining points, then as done; and, where Debian's chromium is installed, the page
-// renders the runs table in a headless browser that can reach loopback only.
+// curve gaining points, then as done; and, where Debian's chromium is installed, the pages
+// render in a headless browser that can reach loopback only: the runs table, the seeds of a
+// stage overlaid, and a live run seen by a dashboard started after its 5th generation, whose
+// history a rogue participant forges: the whole curve from generation 0, equal to the run's
+// own rows, gaining points; both workers, then one once the other is killed; the run lost
+// once its coordinator is killed.
 #include <unistd.h>
 
 #include <gtest/gtest.h>
 #include <httplib.h>
 
+#include <algorithm>
 #include <cctype>
+#include <csignal>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <optional>
 
 #include <nlohmann/json.hpp>
 
+#include "dds/dds_config.h"
+#include "dds/messages.h"
+#include "dds/topics.h"
 #include "harness.h"
 
 namespace cgnp::testing {
@@ -187,15 +197,41 @@ constexpr char kChromium[] = "/usr/bin/chromium";
 // The page at `url` after its script ran, as headless Chromium dumps it. Chromium reaches
 // nothing but loopback: every other host name resolves to nothing, any other address goes
 // to a proxy on a closed local port, and its background services are off.
-std::string RenderedPage(const TempDir& dir, const std::string& url) {
+std::string RenderedPage(const TempDir& dir, const std::string& url, const std::string& name = "chromium") {
+  const std::string log = dir / (name + ".log");
   Process chromium({kChromium, "--headless=new", "--no-sandbox", "--disable-gpu", "--no-first-run",
                     "--disable-background-networking", "--disable-component-update", "--disable-sync",
                     "--disable-default-apps", "--disable-extensions", "--disable-domain-reliability", "--no-pings",
                     "--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1", "--proxy-server=127.0.0.1:9",
                     "--user-data-dir=" + (dir / "chromium"), "--virtual-time-budget=3000", "--dump-dom", url},
-                   dir / "chromium.log");
-  EXPECT_EQ(chromium.Wait(seconds(30)), 0) << ReadText(dir / "chromium.log");
-  return ReadText(dir / "chromium.log");
+                   log);
+  EXPECT_EQ(chromium.Wait(seconds(30)), 0) << ReadText(log);
+  return ReadText(log);
+}
+
+// The opening tag of the element whose id is `id` in a rendered page, "" when there is none.
+std::string Tag(const std::string& page, const std::string& id) {
+  const std::size_t at = page.find("id=\"" + id + "\"");
+  if (at == std::string::npos) return "";
+  const std::size_t open = page.rfind('<', at), close = page.find('>', at);
+  return close == std::string::npos ? "" : page.substr(open, close - open + 1);
+}
+
+// The value of attribute `name` in `tag`, "" when it has none.
+std::string Attribute(const std::string& tag, const std::string& name) {
+  const std::string key = " " + name + "=\"";
+  const std::size_t at = tag.find(key);
+  if (at == std::string::npos) return "";
+  const std::size_t from = at + key.size();
+  return tag.substr(from, tag.find('"', from) - from);
+}
+
+// The text of the element whose id is `id` (no markup inside), "" when there is none.
+std::string TextOf(const std::string& page, const std::string& id) {
+  const std::string tag = Tag(page, id);
+  if (tag.empty()) return "";
+  const std::size_t from = page.find(tag) + tag.size();
+  return page.substr(from, page.find('<', from) - from);
 }
 
 TEST_F(DashboardTest, TheRunsPageRendersTheTableInAHeadlessBrowser) {
@@ -217,6 +253,149 @@ TEST_F(DashboardTest, TheRunsPageRendersTheTableInAHeadlessBrowser) {
   EXPECT_NE(page.find("<td class=\"num\">4 + 2 hc</td><td class=\"num\">2.59389</td><td class=\"num\">396</td>"),
             std::string::npos);   // generation, best_fitness to 6 digits, evaluations
   EXPECT_NE(page.find("<td class=\"status done\">done</td>"), std::string::npos);
+}
+
+// The seed folders of one stage (the smoke run's golden files, twice, the second's curve
+// a little higher) overlaid on the run page of either.
+TEST_F(DashboardTest, TheSeedsOfAStageAreOverlaidOnTheRunPage) {
+  if (access(kChromium, X_OK) != 0) GTEST_SKIP() << kChromium << " is not installed (Debian's chromium)";
+  for (const char* seed : {"seed_1", "seed_2"}) {
+    const std::filesystem::path dir = dir_ / "runs/stage" / seed;
+    std::filesystem::create_directories(dir);
+    std::filesystem::copy_file(SourcePath("tests/data/golden/smoke/summary.json"), dir / "summary.json");
+    std::ifstream golden(SourcePath("tests/data/golden/smoke/generations.csv"));
+    std::ofstream csv(dir / "generations.csv");
+    std::string line;
+    std::getline(golden, line);
+    csv << line << ",seconds\n";
+    while (std::getline(golden, line)) {
+      double g, max, mean, min, evaluations;
+      ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf", &g, &max, &mean, &min, &evaluations), 5) << line;
+      if (std::string(seed) == "seed_2") max += 0.5;
+      csv << g << "," << max << "," << mean << "," << min << "," << evaluations << ",0\n";
+    }
+  }
+  StartDashboard();
+  const std::string page =
+      RenderedPage(dir_, "http://127.0.0.1:" + std::to_string(port_) + "/run?id=folder%2Fstage%2Fseed_1");
+  const std::string chart = Tag(page, "seeds");
+  ASSERT_FALSE(chart.empty()) << page;
+  EXPECT_EQ(chart.find(" hidden"), std::string::npos) << chart;
+  const std::size_t svg = page.find("<svg", page.find(chart));
+  const std::string seeds = page.substr(svg, page.find('>', svg) - svg + 1);
+  EXPECT_EQ(Attribute(seeds, "data-seeds"), "2") << seeds;
+  EXPECT_EQ(Attribute(seeds, "data-first"), "0");
+  EXPECT_EQ(Attribute(seeds, "data-count"), "7");   // generations 0..4 and 2 hill-climbing rounds
+  EXPECT_NE(page.find("class=\"band\""), std::string::npos) << "the band of one sd";
+  EXPECT_NE(page.find("data-id=\"folder/stage/seed_2\""), std::string::npos);
+}
+
+// A rogue participant on the run's domain, writing cgnp_generation under a real run's id.
+struct HistoryForger {
+  explicit HistoryForger(int domain) : participant(dds::CreateParticipant(domain)) {
+    topic = dds::CreateTopic(participant.get(), dds::TopicKind::kGeneration);
+    writer = dds::CreateWriter(participant.get(), topic.get(), dds::TopicKind::kGeneration);
+  }
+
+  // Huge and non-finite values at the run's own generations, generations out of order, and
+  // a flood of further ones.
+  void Forge(const std::string& run_id) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (int g = 0; g < 3000; ++g) {
+      const double best = g % 3 == 0 ? nan : 1e9;
+      dds::Write(writer.get(), dds::GenerationMsg{.run_id = run_id, .generation = 2999 - g, .phase = "ga",
+                                                  .best = best, .mean = -1e9, .min = -1e9, .evaluations = 1});
+    }
+  }
+
+  dds::Entity participant, topic, writer;
+};
+
+// Counts the rows of the workers table that are alive in a rendered page.
+int AliveWorkers(const std::string& page) {
+  const std::string section = Tag(page, "workers");
+  return section.empty() || Attribute(section, "data-alive").empty() ? -1 : std::stoi(Attribute(section, "data-alive"));
+}
+
+TEST_F(DashboardTest, ALateDashboardDrawsTheWholeForgedRunAndSeesWorkersAndTheCoordinatorGo) {
+  // Without Debian's chromium, the same through the JSON the page draws.
+  const bool browser = access(kChromium, X_OK) == 0;
+  dds::SelectDdsConfig(LoopbackConfig());
+  const int domain = TestDomain();
+  // Long enough to outlast the test: the coordinator is killed at its end.
+  const std::string config = WriteConfig(dir_, "late", 1, "reassign_bound_s: 1 no_worker_timeout_s: 60", 1000);
+  Process w1(WorkerCommand(domain, {"--worker-id", "w1"}), dir_ / "w1.log");
+  Process w2(WorkerCommand(domain, {"--worker-id", "w2"}), dir_ / "w2.log");
+  const std::string out = dir_ / "runs/late";
+  Process coordinator(TrainCommand(config, out, domain), dir_ / "coordinator.log");
+  const dds::RunDefinitionMsg run = PublishedRun(domain, seconds(30));
+  ASSERT_FALSE(run.run_id.empty()) << ReadText(dir_ / "coordinator.log");
+  HistoryForger forger(domain);
+  forger.Forge(run.run_id);
+  ASSERT_TRUE(WaitFor([&] { return GenerationsDone(out) >= 5; }, seconds(60))) << ReadText(dir_ / "coordinator.log");
+
+  StartDashboard();   // late: after the 5th generation
+  const std::string id = "dds/" + run.run_id;
+  const auto run_json = [&] { return GetJson("/api/run?id=" + QueryValue(id)); };
+  json live;
+  ASSERT_TRUE(WaitFor([&] { return !(live = run_json()).is_null() && live["curve"].size() >= 6; }, seconds(20)))
+      << ReadText(dir_ / "dashboard.log");
+  // The live curve is the run's own rows (its checkpoint's, as the folder view reads them).
+  const json folder = GetJson("/api/run?id=folder%2Flate");
+  ASSERT_FALSE(folder.is_null());
+  const std::size_t common = std::min(live["curve"].size(), folder["curve"].size());
+  ASSERT_GE(common, 5u);
+  for (std::size_t i = 0; i < common; ++i) EXPECT_EQ(live["curve"][i], folder["curve"][i]) << i;
+
+  for (const json& point : live["curve"]) EXPECT_LT(point["max"].get<double>(), 100) << "a forged value";
+  ASSERT_EQ(live["workers"].size(), 2u) << live["workers"].dump();
+  EXPECT_EQ(live["run"]["status"], "running");
+
+  const std::string url = "http://127.0.0.1:" + std::to_string(port_) + "/run?id=" + QueryValue(id);
+  int drawn = static_cast<int>(live["curve"].size());
+  if (browser) {
+    const std::string first = RenderedPage(dir_, url, "render_1");
+    const std::string curve = Tag(first, "curve");
+    EXPECT_EQ(Attribute(curve, "data-first"), "0") << curve;
+    drawn = std::stoi("0" + Attribute(curve, "data-count"));
+    EXPECT_GE(drawn, 6) << curve;
+    const double highest = std::stod("0" + Attribute(curve, "data-highest"));
+    EXPECT_GT(highest, 0);
+    EXPECT_LT(highest, 100) << "a forged value on the curve";
+    EXPECT_NE(first.find("<tr data-id=\"w1\" class=\"alive\">"), std::string::npos) << Tag(first, "workers");
+    EXPECT_NE(first.find("<tr data-id=\"w2\" class=\"alive\">"), std::string::npos);
+    EXPECT_EQ(AliveWorkers(first), 2);
+    EXPECT_EQ(TextOf(first, "field-status"), "running");
+  }
+
+  // The curve gains points while it trains.
+  ASSERT_TRUE(WaitFor([&] { const json r = run_json(); return !r.is_null() && int(r["curve"].size()) > drawn; },
+                      seconds(30)));
+  if (browser) {
+    const std::string second = RenderedPage(dir_, url, "render_2");
+    EXPECT_GT(std::stoi("0" + Attribute(Tag(second, "curve"), "data-count")), drawn) << Tag(second, "curve");
+  }
+
+  // A killed worker and a killed coordinator: both end by lease (3 s).
+  w2.Signal(SIGKILL);
+  coordinator.Signal(SIGKILL);
+  ASSERT_TRUE(WaitFor(
+      [&] {
+        const json r = run_json();
+        if (r.is_null() || r["run"]["status"] != "lost") return false;
+        for (const json& w : r["workers"])
+          if (w["id"] == "w2" && w["alive"] == true) return false;
+        return true;
+      },
+      seconds(15)))
+      << run_json().dump();
+  if (!browser) GTEST_SKIP() << "checked through the JSON only: " << kChromium << " is not installed";
+  const std::string third = RenderedPage(dir_, url, "render_3");
+  EXPECT_EQ(TextOf(third, "field-status"), "lost");
+  EXPECT_EQ(AliveWorkers(third), 1);
+  EXPECT_NE(third.find("<tr data-id=\"w1\" class=\"alive\">"), std::string::npos);
+  EXPECT_NE(third.find("<tr data-id=\"w2\" class=\"gone\">"), std::string::npos) << Tag(third, "workers");
+  EXPECT_LT(std::stod("0" + Attribute(Tag(third, "curve"), "data-highest")), 100);
 }
 
 }  // namespace

@@ -121,18 +121,68 @@ TEST(RunJsonTest, AFolderRunsCurveIsItsRows) {
   EXPECT_EQ((*run)["curve"][1], (json{{"generation", 1}, {"max", 0.75}, {"mean", 0.3}, {"min", 0.1}}));
 }
 
-TEST(RunJsonTest, ALiveRunsCurveIsWhatTheDashboardSaw) {
+TEST(RunJsonTest, ALiveRunsCurveIsItsGenerationsAndItsWorkersEveryWorkerOnTheDomain) {
   LiveHistory history;
-  dds::Progress p = LiveRun();
-  for (int g = 0; g <= 2; ++g) {
-    p.generation = g;
-    p.best = 0.1 * g;
-    history.Add(p);
-  }
-  const std::optional<json> run = RunJson({{}, {{p.run_id, p}}, &history}, "dds/smoke-1a2b");
+  const dds::Progress p = LiveRun();
+  history.Bind(p.run_id, "own");
+  for (int g = 0; g <= 2; ++g)
+    history.Add("own", {.run_id = p.run_id, .generation = g, .phase = "ga", .best = 0.1 * g, .mean = 0.05, .min = 0});
+  const std::vector<WorkerRow> workers = {
+      {.id = "w1", .host = "h", .threads = 2, .capacity = 64, .in_hand = 3, .tasks_done = 100, .tasks_per_s = 12.5,
+       .alive = true, .usable = true, .last_seen_s = 0.5},
+      {.id = "w2", .host = "h", .threads = 1, .capacity = 32, .alive = false, .usable = true, .last_seen_s = 4}};
+  const std::optional<json> run = RunJson({{}, {{p.run_id, p}}, &history, workers}, "dds/smoke-1a2b");
   ASSERT_TRUE(run);
   ASSERT_EQ((*run)["curve"].size(), 3u);
-  EXPECT_EQ((*run)["curve"][2], (json{{"generation", 2}, {"max", p.best}, {"mean", p.mean}}));
+  EXPECT_EQ((*run)["curve"][2], (json{{"generation", 2}, {"max", 0.2}, {"mean", 0.05}, {"min", 0}}));
+  ASSERT_EQ((*run)["workers"].size(), 2u);
+  EXPECT_EQ((*run)["workers"][0]["tasks_per_s"], 12.5);
+  EXPECT_EQ((*run)["workers"][0]["in_hand"], 3);
+  EXPECT_EQ((*run)["workers"][1]["alive"], false);
+  EXPECT_TRUE((*run)["workers"][1]["quarantined"].is_null()) << "on no topic: unknown";
+  EXPECT_TRUE((*run)["seeds"].is_null()) << "a run alone";
+}
+
+TEST(RunJsonTest, LiveRunsOfOneStageAreOverlaid) {
+  LiveHistory history;
+  dds::Progress a = LiveRun(), b = LiveRun(), other = LiveRun();
+  b.run_id = "smoke-3c4d";
+  other.run_id = "keeper-5e6f";
+  other.name = "keeper";
+  for (const dds::Progress* p : {&a, &b, &other}) {
+    history.Bind(p->run_id, "own");
+    for (int g = 0; g <= 1; ++g)
+      history.Add("own", {.run_id = p->run_id, .generation = g, .best = p == &a ? 1.0 + g : 3.0 + g});
+  }
+  const std::optional<json> run =
+      RunJson({{}, {{a.run_id, a}, {b.run_id, b}, {other.run_id, other}}, &history}, "dds/smoke-1a2b");
+  ASSERT_TRUE(run);
+  const json& seeds = (*run)["seeds"];
+  ASSERT_EQ(seeds["seeds"].size(), 2u) << "the keeper is another stage";
+  EXPECT_EQ(seeds["spread"][1]["mean"], 3.0);
+  EXPECT_EQ(seeds["spread"][1]["min"], 2.0);
+  EXPECT_EQ(seeds["spread"][1]["max"], 4.0);
+}
+
+TEST(RunJsonTest, TheSeedFoldersOfAStageAreOverlaidFromEachSeedAndFromTheStagesFolder) {
+  FolderRun seed3 = UnfinishedSeed(), seed4 = UnfinishedSeed(), stage = FinishedRun();
+  seed4.name = "tiny/defending/seed_4";
+  seed4.dir = "/runs/tiny/defending/seed_4";
+  seed4.rows[1].max = 0.875;
+  stage.name = "tiny/defending";
+  stage.dir = "/runs/tiny/defending";
+  const DashboardView view{{stage, seed3, seed4, FinishedRun()}, {}, nullptr};
+  for (const char* id : {"folder/tiny/defending/seed_3", "folder/tiny/defending"}) {
+    const std::optional<json> run = RunJson(view, id);
+    ASSERT_TRUE(run) << id;
+    const json& seeds = (*run)["seeds"];
+    ASSERT_EQ(seeds["seeds"].size(), 2u) << id;
+    EXPECT_EQ(seeds["seeds"][1]["id"], "folder/tiny/defending/seed_4");
+    EXPECT_EQ(seeds["spread"][1]["n"], 2);
+    EXPECT_EQ(seeds["spread"][1]["mean"], 0.75);
+    EXPECT_TRUE((*run)["workers"].is_null());
+  }
+  EXPECT_TRUE((*RunJson(view, "folder/tiny/keeper"))["seeds"].is_null());
 }
 
 TEST(RunJsonTest, AnUnknownIdHasNone) {
