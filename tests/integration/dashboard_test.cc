@@ -260,7 +260,7 @@ TEST_F(DashboardTest, TheRunsPageRendersTheTableInAHeadlessBrowser) {
 TEST_F(DashboardTest, TheSeedsOfAStageAreOverlaidOnTheRunPage) {
   if (access(kChromium, X_OK) != 0) GTEST_SKIP() << kChromium << " is not installed (Debian's chromium)";
   for (const char* seed : {"seed_1", "seed_2"}) {
-    const std::filesystem::path dir = dir_ / "runs/stage" / seed;
+    const std::filesystem::path dir = std::filesystem::path(dir_ / "runs/stage") / seed;
     std::filesystem::create_directories(dir);
     std::filesystem::copy_file(SourcePath("tests/data/golden/smoke/summary.json"), dir / "summary.json");
     std::ifstream golden(SourcePath("tests/data/golden/smoke/generations.csv"));
@@ -368,13 +368,9 @@ TEST_F(DashboardTest, ALateDashboardDrawsTheWholeForgedRunAndSeesWorkersAndTheCo
     EXPECT_EQ(TextOf(first, "field-status"), "running");
   }
 
-  // The curve gains points while it trains.
+  // The curve gains points while it trains (the second render shows them: one render less).
   ASSERT_TRUE(WaitFor([&] { const json r = run_json(); return !r.is_null() && int(r["curve"].size()) > drawn; },
                       seconds(30)));
-  if (browser) {
-    const std::string second = RenderedPage(dir_, url, "render_2");
-    EXPECT_GT(std::stoi("0" + Attribute(Tag(second, "curve"), "data-count")), drawn) << Tag(second, "curve");
-  }
 
   // A killed worker and a killed coordinator: both end by lease (3 s).
   w2.Signal(SIGKILL);
@@ -390,12 +386,13 @@ TEST_F(DashboardTest, ALateDashboardDrawsTheWholeForgedRunAndSeesWorkersAndTheCo
       seconds(15)))
       << run_json().dump();
   if (!browser) GTEST_SKIP() << "checked through the JSON only: " << kChromium << " is not installed";
-  const std::string third = RenderedPage(dir_, url, "render_3");
-  EXPECT_EQ(TextOf(third, "field-status"), "lost");
-  EXPECT_EQ(AliveWorkers(third), 1);
-  EXPECT_NE(third.find("<tr data-id=\"w1\" class=\"alive\">"), std::string::npos);
-  EXPECT_NE(third.find("<tr data-id=\"w2\" class=\"gone\">"), std::string::npos) << Tag(third, "workers");
-  EXPECT_LT(std::stod("0" + Attribute(Tag(third, "curve"), "data-highest")), 100);
+  const std::string second = RenderedPage(dir_, url, "render_2");
+  EXPECT_GT(std::stoi("0" + Attribute(Tag(second, "curve"), "data-count")), drawn) << Tag(second, "curve");
+  EXPECT_EQ(TextOf(second, "field-status"), "lost");
+  EXPECT_EQ(AliveWorkers(second), 1);
+  EXPECT_NE(second.find("<tr data-id=\"w1\" class=\"alive\">"), std::string::npos);
+  EXPECT_NE(second.find("<tr data-id=\"w2\" class=\"gone\">"), std::string::npos) << Tag(second, "workers");
+  EXPECT_LT(std::stod("0" + Attribute(Tag(second, "curve"), "data-highest")), 100);
 }
 
 }  // namespace
