@@ -30,8 +30,10 @@
             <leaseDuration><sec>3</sec></leaseDuration>
             <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
           </discovery_config>
-          <!-- Multicast off: no multicast locator is listed, and Fast DDS 2.9 adds none once
-               unicast locators are given (it rejects an empty list). -->
+          <!-- Multicast off: builtin endpoints avoid multicast, no multicast locator is
+               listed, and Fast DDS 2.9 adds none once unicast locators are given (it rejects
+               an empty list). -->
+          <avoid_builtin_multicast>true</avoid_builtin_multicast>
           <metatrafficUnicastLocatorList>
             <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
           </metatrafficUnicastLocatorList>
