@@ -46,6 +46,7 @@ std::vector<HeldoutController> ReferenceControllers(Stage stage, const std::stri
     case Stage::kKeeperThesisConditions:
       reference("pong_keeper");
       reference("still_keeper");
+      reference("keeper_home");
       thesis("appendix_d_reduced");
       break;
   }

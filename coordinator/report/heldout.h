@@ -43,7 +43,9 @@ struct HeldoutController {
 std::vector<HeldoutController> RunControllers(const std::string& dir, const std::string& key_prefix = "");
 
 // The references the stage is set beside, from `configs_dir` (configs/): goal stages the
-// Pong keeper and the still keeper, then the thesis's network in our world (Goal Defending
+// Pong keeper and the still keeper, the keeper stages also the hand-designed top layer that
+// goes home between shots (networks/keeper_home.textproto, over the pipeline's stages), then
+// the thesis's network in our world (Goal Defending
 // Appendix C, the keeper stages Appendix D reduced, docs/CALIBRATION.md), loaded from the
 // path cgnp-worker calibrate uses (cgnp/thesis_networks.h); Target Pursuit the
 // genetic-fuzzy engine alone, Target Rotation the thesis's Appendix B.

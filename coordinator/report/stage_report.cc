@@ -94,6 +94,7 @@ ControllerNames NamesOf(const std::string& key) {
       {"trained", {"final: trained", "final"}},
       {"pong_keeper", {"hand-written Pong keeper", "Pong keeper"}},
       {"still_keeper", {"keeper that never moves", "still keeper"}},
+      {"keeper_home", {"hand-designed top layer that goes home between shots", "hand-designed keeper_home"}},
       {"fuzzy_pursuit", {"genetic-fuzzy engine alone", "fuzzy engine alone"}}};
   if (const auto it = names.find(key); it != names.end()) return it->second;
   if (IsThesisNetwork(key)) return {"thesis's network, in our world: " + AppendixName(key), "thesis's " + AppendixName(key) + " in our world"};

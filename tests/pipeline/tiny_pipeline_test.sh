@@ -27,6 +27,10 @@ for stage in pursuit rotation defending keeper keeper_thesis_conditions; do
 done
 check "keeper nests the trained pursuit network" grep -q 'TARGET_KEEPER_LINE' "$out/keeper/best.textproto"
 check "keeper nests the trained rotation network" grep -q 'TARGET_NORTH' "$out/keeper/best.textproto"
+for stage in keeper keeper_thesis_conditions; do
+  check "$stage is set beside the hand-designed keeper that goes home" \
+    grep -q '"keeper_home": {' "$out/$stage/heldout.json"
+done
 check "pipeline report" test -s "$out/report.md"
 for stage in pursuit rotation defending keeper keeper_thesis_conditions; do
   # A judged results row for the stage (a trained stage's row links its report and is not
