@@ -48,6 +48,7 @@ add_library(cgnp_report STATIC
   report/heldout.cc
   report/markdown.cc
   report/network_dot.cc
+  report/node_label.cc
   report/pipeline_report.cc
   report/seed_summary.cc
   report/stage.cc
@@ -62,6 +63,7 @@ target_link_libraries(cgnp_report PUBLIC cgnp_training cgnp_render PkgConfig::CA
 # libcpp-httplib-dev), the runs read through run_outputs/ and cgnp_progress, their curves
 # through cgnp_generation, the workers through cgnp_worker_status.
 add_library(cgnp_dashboard STATIC
+  dashboard/acting_node.cc
   dashboard/app_script.cc
   dashboard/dashboard_command.cc
   dashboard/domain_readers.cc
@@ -69,9 +71,14 @@ add_library(cgnp_dashboard STATIC
   dashboard/listen_address.cc
   dashboard/live_history.cc
   dashboard/live_runs.cc
+  dashboard/network_graph.cc
+  dashboard/network_script.cc
   dashboard/pages.cc
+  dashboard/replay.cc
+  dashboard/replay_script.cc
   dashboard/routes.cc
   dashboard/run_folders.cc
+  dashboard/run_networks.cc
   dashboard/runs_json.cc
   dashboard/seed_overlay.cc
   dashboard/worker_table.cc

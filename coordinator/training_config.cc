@@ -77,27 +77,52 @@ std::string PresetNames(const pb::TrainingConfig& config) {
   return names.empty() ? "none" : names;
 }
 
-}  // namespace
-
-TrainingPlan LoadTrainingPlan(const std::string& path, const std::string& preset_name,
-                              std::optional<std::uint64_t> seed, const std::optional<std::string>& optimizer) {
-  TrainingPlan plan;
-  plan.preset = preset_name;
-  pb::TrainingConfig& config = plan.config;
-  const std::string text = ReadFile(path);
-  plan.config_path = std::filesystem::absolute(path).lexically_normal().string();
-  plan.config_content_hash = Hex64(Fnv1a64(text));
+// The config in `path` with `preset_name` applied to its ga and hill_climbing and its
+// presets cleared; `overrides` gets its scenario_overrides and the preset's scenario.
+pb::TrainingConfig ParseConfig(const std::string& path, const std::string& text, const std::string& preset_name,
+                               pb::Scenario& overrides) {
+  pb::TrainingConfig config;
   ParseTextProto(text, path, &config);
-  pb::Scenario scenario_overrides = config.scenario_overrides();
+  overrides = config.scenario_overrides();
   config.clear_scenario_overrides();
   if (!preset_name.empty()) {
     const pb::Preset* preset = FindPreset(config, preset_name);
     if (!preset) throw InputError(path + ": no preset '" + preset_name + "' (presets: " + PresetNames(config) + ")");
     config.mutable_ga()->MergeFrom(preset->ga());
     config.mutable_hill_climbing()->MergeFrom(preset->hill_climbing());
-    scenario_overrides.MergeFrom(preset->scenario());
+    overrides.MergeFrom(preset->scenario());
   }
   config.clear_presets();
+  return config;
+}
+
+// The scenario file of `config` (in `path`'s folder) with `overrides`, resolved.
+pb::Scenario ResolvedScenario(const std::string& path, const pb::TrainingConfig& config, const pb::Scenario& overrides) {
+  Require(!config.scenario().empty(), path, "scenario", "names no scenario");
+  const std::string file = JoinPath(DirectoryOf(path), config.scenario());
+  pb::Scenario scenario = ParseTextProtoFile<pb::Scenario>(file);
+  scenario.MergeFrom(overrides);
+  return ResolveScenario(scenario, file);
+}
+
+}  // namespace
+
+TrainingScenario LoadTrainingScenario(const std::string& path, const std::string& preset) {
+  pb::Scenario overrides;
+  const pb::TrainingConfig config = ParseConfig(path, ReadFile(path), preset, overrides);
+  return {ResolvedScenario(path, config, overrides), config.evaluation_seed()};
+}
+
+TrainingPlan LoadTrainingPlan(const std::string& path, const std::string& preset_name,
+                              std::optional<std::uint64_t> seed, const std::optional<std::string>& optimizer) {
+  TrainingPlan plan;
+  plan.preset = preset_name;
+  const std::string text = ReadFile(path);
+  plan.config_path = std::filesystem::absolute(path).lexically_normal().string();
+  plan.config_content_hash = Hex64(Fnv1a64(text));
+  pb::Scenario scenario_overrides;
+  plan.config = ParseConfig(path, text, preset_name, scenario_overrides);
+  pb::TrainingConfig& config = plan.config;
   if (seed) config.set_seed(*seed);
   plan.optimizer_override = optimizer;
   if (optimizer) config.mutable_ga()->set_optimizer(*optimizer);
@@ -108,14 +133,11 @@ TrainingPlan LoadTrainingPlan(const std::string& path, const std::string& preset
   Require(!config.scenario().empty(), path, "scenario", "names no scenario");
   if (config.name().empty()) config.set_name("run");
 
-  const std::string dir = DirectoryOf(path);
-  const auto network = LoadNetwork(JoinPath(dir, config.network()));
-  pb::Scenario scenario = ParseTextProtoFile<pb::Scenario>(JoinPath(dir, config.scenario()));
-  scenario.MergeFrom(scenario_overrides);
+  const auto network = LoadNetwork(JoinPath(DirectoryOf(path), config.network()));
   pb::RunDefinition& d = plan.definition;
   d.set_name(config.name());
   *d.mutable_network() = NetworkToProto(*network, /*inline_files=*/true);
-  *d.mutable_scenario() = ResolveScenario(scenario, JoinPath(dir, config.scenario()));
+  *d.mutable_scenario() = ResolvedScenario(path, config, scenario_overrides);
   d.set_evaluation_seed(config.evaluation_seed());
   d.set_genome_length(static_cast<int>(ListGenes(*network).size()));
   Require(d.genome_length() > 0, path, "network", "the template has no optimised genes");

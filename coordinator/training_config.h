@@ -29,6 +29,16 @@ TrainingPlan LoadTrainingPlan(const std::string& path, const std::string& preset
                               std::optional<std::uint64_t> seed,
                               const std::optional<std::string>& optimizer = std::nullopt);
 
+// What a config trains on, without loading its network: the scenario as LoadTrainingPlan
+// resolves it (the scenario file, the config's scenario_overrides, the preset's scenario)
+// and the evaluation seed. For reading a run back where the template's files may not be
+// reachable (the dashboard's replays). Throws InputError as LoadTrainingPlan does.
+struct TrainingScenario {
+  pb::Scenario scenario;
+  std::uint64_t evaluation_seed = 0;
+};
+TrainingScenario LoadTrainingScenario(const std::string& path, const std::string& preset);
+
 }  // namespace cgnp
 
 #endif  // CGNP_COORDINATOR_TRAINING_CONFIG_H_

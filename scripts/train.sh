@@ -15,6 +15,10 @@
 #                                           S..S+N-1 on the same workers); the report gives
 #                                           their spread and the next stage takes the best
 #                                           by training fitness
+#   ./scripts/train.sh --dashboard          also serve the web view of the pipeline's folder
+#                                           and domain at http://127.0.0.1:8416/ while it
+#                                           trains (stopped with the pipeline)
+#   ./scripts/train.sh --dashboard-listen A:P  the same on another address (see the README)
 #
 # CGNP_BIN_DIR=DIR uses the binaries in DIR as they are (no install, no build): the tests
 # run the pipeline this way.
@@ -32,6 +36,7 @@ retrain=""
 local_workers=2
 domain=0
 seeds=1
+dashboard=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --preset) preset=$2; shift 2 ;;
@@ -41,7 +46,9 @@ while [ $# -gt 0 ]; do
     --workers-elsewhere) local_workers=0; shift ;;
     --domain) domain=$2; shift 2 ;;
     --seeds) seeds=$2; shift 2 ;;
-    -h|--help) sed -n '2,24p' "$0"; exit 0 ;;
+    --dashboard) dashboard=127.0.0.1:8416; shift ;;
+    --dashboard-listen) dashboard=$2; shift 2 ;;
+    -h|--help) sed -n '2,29p' "$0"; exit 0 ;;
     *) echo "train.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -54,6 +61,13 @@ coordinator="$bin/cgnp-coordinator"
 mkdir -p "$out"
 out=$(cd "$out" && pwd)
 export CGNP_STAGES="$out"   # the keeper templates load the trained stages from here
+
+# The dashboard beside the training, on the same folder and domain, stopped with the script.
+if [ -n "$dashboard" ]; then
+  "$coordinator" dashboard --runs "$out" --domain "$domain" --listen "$dashboard" &
+  dashboard_pid=$!
+  trap 'kill "$dashboard_pid" 2>/dev/null || true' EXIT
+fi
 
 started=$(date +%s)
 for stage in $stages; do

@@ -109,10 +109,14 @@ gtest_discover_tests(cgnp_coordinator_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABE
 # JSON from run folders, progress records, generations and worker statuses, its flags, and
 # its HTTP server on 127.0.0.1 (a port the system picks) in this process. No DDS.
 add_executable(cgnp_dashboard_tests
+  coordinator/dashboard/acting_node_test.cc
   coordinator/dashboard/http_server_test.cc
   coordinator/dashboard/listen_address_test.cc
   coordinator/dashboard/live_history_test.cc
+  coordinator/dashboard/network_graph_test.cc
+  coordinator/dashboard/replay_test.cc
   coordinator/dashboard/run_folders_test.cc
+  coordinator/dashboard/run_networks_test.cc
   coordinator/dashboard/runs_json_test.cc
   coordinator/dashboard/seed_overlay_test.cc
   coordinator/dashboard/worker_table_test.cc

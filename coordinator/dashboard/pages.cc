@@ -59,8 +59,37 @@ constexpr std::string_view kRunBody = R"html(<body data-page="run">
 <p class="muted">Quarantine is the coordinator's own judgement and on no topic: "?" here (its log says
 which workers it quarantined).</p>
 </section>
+<section id="network-section">
+<h2>Best network <span id="network-file" class="muted"></span></h2>
+<nav id="network-crumbs"></nav>
+<div class="scroll graph"><svg id="network" role="img" aria-label="the run's best network"></svg></div>
+<p class="muted"><span class="key judgement">judgement</span> <span class="key wheels">wheels</span>
+<span class="key fuzzy">fuzzy engine</span> <span class="key network">nested network (click to open)</span>
+<span class="key acted">acting in the replay</span></p>
+<p id="network-message" class="muted"></p>
+</section>
+<section id="replay-section">
+<h2>Replay</h2>
+<form id="replay-form"><label>shot or run <input id="replay-index" type="number" min="0" value="0"></label>
+<label>seed <input id="replay-seed" inputmode="numeric" placeholder="the training's"></label>
+<button type="submit" id="replay-load">replay</button></form>
+<p id="replay-message" class="muted"></p>
+<figure class="field"><svg id="field" viewBox="-1290 -940 2580 1880" role="img" aria-label="the replay on the field"></svg>
+<figcaption id="replay-outcome"></figcaption></figure>
+<div id="replay-controls" hidden>
+<button type="button" id="replay-back">&lsaquo; step</button>
+<button type="button" id="replay-play">play</button>
+<button type="button" id="replay-step">step &rsaquo;</button>
+<input id="replay-scrub" type="range" min="0" max="0" value="0" aria-label="frame">
+<label>speed <select id="replay-speed"><option>0.25</option><option>0.5</option><option selected>1</option>
+<option>2</option><option>4</option><option>8</option><option>16</option></select></label>
+<div id="replay-time" class="muted"></div>
+</div>
+</section>
 </main>
 <script src="/app.js__Q__"></script>
+<script src="/network.js__Q__"></script>
+<script src="/replay.js__Q__"></script>
 </body>
 </html>
 )html";
@@ -106,6 +135,41 @@ tr.gone td { color: #6b7485; }
 td.alive.no { color: #b3261e; font-weight: 600; }
 .key.hc::before { background: #f3ecd8; }
 .key::before { content: ""; display: inline-block; width: 1.2em; height: 0.5em; margin-right: 0.3em; }
+#network-crumbs { margin: 0 0 0.4rem; font-size: 0.9rem; }
+.graph svg { min-width: 320px; }
+svg .node rect { stroke: #333; stroke-width: 1; }
+svg .node text { font-size: 11px; fill: #1d2433; }
+svg .node text.head { font-weight: 600; }
+svg .node text.open { fill: #5a4a8a; }
+svg .node.nested { cursor: pointer; }
+svg .shade-judgement rect, .key.judgement::before { fill: #fff4c2; background: #fff4c2; }
+svg .shade-wheels rect, .key.wheels::before { fill: #d6e6ff; background: #d6e6ff; }
+svg .shade-fuzzy rect, .key.fuzzy::before { fill: #d9f2d9; background: #d9f2d9; }
+svg .shade-network rect, .key.network::before { fill: #e8e0f5; background: #e8e0f5; }
+svg .node.unreached rect { fill: #f0f0f0; stroke: #9a9a9a; stroke-dasharray: 4 3; }
+svg .node.unreached text { fill: #808080; }
+svg .node.ran rect { stroke: #c2571a; stroke-width: 2; }
+svg .node.acted rect, .key.acted::before { stroke: #b3261e; stroke-width: 4; background: #b3261e; }
+svg .edge { fill: none; stroke: #333; stroke-width: 1.2; }
+svg .edge.unreached { stroke: #9a9a9a; stroke-dasharray: 4 3; }
+svg .arrowhead { fill: #333; }
+svg .edgelabel { font-size: 10px; fill: #1d2433; paint-order: stroke; stroke: #fff; stroke-width: 3px; }
+#replay-form { display: flex; flex-wrap: wrap; gap: 0.6rem; align-items: center; margin-bottom: 0.4rem; }
+#replay-form input { width: 7rem; }
+#replay-controls { display: flex; flex-wrap: wrap; gap: 0.5rem; align-items: center; margin-top: 0.4rem; max-width: 960px; }
+#replay-scrub { flex: 1 1 12rem; }
+#replay-time { flex-basis: 100%; font-variant-numeric: tabular-nums; }
+figure.field svg { background: #2f7d3a; }
+svg .pitch { fill: #3b8f47; stroke: #fff; stroke-width: 6; }
+svg .markings { stroke: #fff; stroke-width: 4; }
+svg .goal { fill: #e6e6e6; stroke: #fff; stroke-width: 4; }
+svg .keeperline { stroke: #ffd54a; stroke-width: 6; stroke-dasharray: 20 12; }
+svg .trail { fill: none; stroke-width: 5; opacity: 0.7; }
+svg .trail.robot { stroke: #9cc3ff; } svg .trail.ball { stroke: #ffb74d; }
+svg .robot rect { fill: #1f5fbf; stroke: #fff; stroke-width: 4; }
+svg .robot .heading { stroke: #fff; stroke-width: 8; }
+svg .ball { fill: #ff8f00; stroke: #fff; stroke-width: 3; }
+#replay-outcome { font-weight: 600; min-height: 1.2em; }
 @media (max-width: 600px) { th, td { padding: 0.25rem 0.3rem; font-size: 0.8rem; } }
 )css";
 

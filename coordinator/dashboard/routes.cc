@@ -1,6 +1,7 @@
 #include "dashboard/routes.h"
 
 #include "dashboard/pages.h"
+#include "dashboard/run_networks.h"
 #include "util/json_text.h"
 
 namespace cgnp {
@@ -8,6 +9,7 @@ namespace {
 
 constexpr char kHtml[] = "text/html; charset=utf-8";
 constexpr char kJson[] = "application/json";
+constexpr char kScript[] = "text/javascript; charset=utf-8";
 
 HttpResponse Json(const nlohmann::json& value) { return {200, kJson, JsonText(value, 0)}; }
 
@@ -26,7 +28,9 @@ HttpResponse AnswerDashboard(const HttpRequest& request, const std::function<Das
   const std::string& path = request.path;
   if (path == "/") return {200, kHtml, RunsPage(asset_query)};
   if (path == "/run") return {200, kHtml, RunPage(asset_query)};
-  if (path == "/app.js") return {200, "text/javascript; charset=utf-8", std::string(AppScript())};
+  if (path == "/app.js") return {200, kScript, std::string(AppScript())};
+  if (path == "/network.js") return {200, kScript, std::string(NetworkScript())};
+  if (path == "/replay.js") return {200, kScript, std::string(ReplayScript())};
   if (path == "/style.css") return {200, "text/css; charset=utf-8", std::string(StyleSheet())};
   if (path == "/api/runs") return Json(RunsJson(view()));
   if (path == "/api/run") {
@@ -34,6 +38,8 @@ HttpResponse AnswerDashboard(const HttpRequest& request, const std::function<Das
     if (const auto run = RunJson(view(), id)) return Json(*run);
     return NotFound("no run " + id);
   }
+  if (path == "/api/network") return NetworkAnswer(view(), request);
+  if (path == "/api/replay") return ReplayAnswer(view(), request);
   return NotFound("no page " + path);
 }
 

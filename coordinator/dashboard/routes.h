@@ -12,7 +12,9 @@ namespace cgnp {
 // What the dashboard answers to a GET that HttpServer admitted:
 //   /                the runs page          /run?id=ID     a run's page
 //   /app.js          the script             /style.css     the style sheet
+//   /network.js      the network graph      /replay.js     the replay player
 //   /api/runs        RunsJson               /api/run?id=ID RunJson (404 for an unknown id)
+//   /api/network?id=ID...  NetworkAnswer    /api/replay?id=ID...  ReplayAnswer (run_networks.h)
 // anything else 404. `view` is asked only by the JSON endpoints (it walks --runs); `token`
 // is the dashboard's, "" for none, and goes into the pages' asset URLs.
 HttpResponse AnswerDashboard(const HttpRequest& request, const std::function<DashboardView()>& view,

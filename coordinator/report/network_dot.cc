@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "proto/network.pb.h"
+#include "report/node_label.h"
 #include "util/child_process.h"
 #include "util/text_file.h"
 
@@ -40,93 +41,14 @@ std::string Quoted(const std::string& text) {
   return out + "\"";
 }
 
-std::string Number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", v);
-  return text;
-}
-
-std::string TargetName(pb::Target target) {
-  switch (target) {
-    case pb::TARGET_BALL: return "the ball";
-    case pb::TARGET_KEEPER_LINE: return "the keeper line";
-    case pb::TARGET_NORTH: return "north";
-    case pb::TARGET_LINE_CENTRE: return "the keeper line's middle";
-    default: return "";
+const char* Fill(NodeShade shade) {
+  switch (shade) {
+    case NodeShade::kJudgement: return kJudgementFill;
+    case NodeShade::kWheels: return kWheelsFill;
+    case NodeShade::kFuzzy: return kFuzzyFill;
+    case NodeShade::kNetwork: break;
   }
-}
-
-// "Engine: X", "InputVariable: A", ... from an FLL text: the engine's name and variables.
-std::string FuzzySummary(const pb::FuzzyLogic& fuzzy) {
-  std::string engine;
-  std::vector<std::string> inputs, outputs;
-  std::stringstream in(fuzzy.fll());
-  std::string line;
-  auto value = [](const std::string& l, const std::string& key) {
-    std::string v = l.substr(key.size());
-    const auto b = v.find_first_not_of(" \t");
-    const auto e = v.find_last_not_of(" \t\r");
-    return b == std::string::npos ? std::string() : v.substr(b, e - b + 1);
-  };
-  while (std::getline(in, line)) {
-    const auto b = line.find_first_not_of(" \t");
-    if (b == std::string::npos) continue;
-    line = line.substr(b);
-    if (line.rfind("Engine:", 0) == 0) engine = value(line, "Engine:");
-    else if (line.rfind("InputVariable:", 0) == 0) inputs.push_back(value(line, "InputVariable:"));
-    else if (line.rfind("OutputVariable:", 0) == 0) outputs.push_back(value(line, "OutputVariable:"));
-  }
-  auto list = [](const std::vector<std::string>& names) {
-    std::string text;
-    for (const std::string& n : names) text += (text.empty() ? "" : ", ") + n;
-    return text;
-  };
-  std::string text;
-  if (!engine.empty()) text += "\nengine " + engine;
-  if (!inputs.empty()) text += "\nin: " + list(inputs);
-  if (!outputs.empty()) text += "\nout: " + list(outputs);
-  if (fuzzy.mirror_left_targets()) text += "\nmirrored for targets on the left";
-  return text;
-}
-
-// The type and the values inside the node.
-std::string Contents(const Node& node, const pb::Node& type) {
-  switch (type.type_case()) {
-    case pb::Node::kIfStatement: {
-      const pb::IfStatement& s = type.if_statement();
-      const std::string target = TargetName(s.target());
-      return "IfStatement\n" + s.variable() + (s.comparison() == pb::IfStatement::GREATER ? " > " : " < ") +
-             Number(s.compare()) + (target.empty() ? "" : "\ntarget: " + target);
-    }
-    case pb::Node::kSetWheels: {
-      const pb::SetWheels& s = type.set_wheels();
-      std::string text;
-      switch (s.movement()) {
-        case pb::SetWheels::ROTATE: text = "SetWheels, rotate\nspeed " + Number(s.speed_left()) + " (right = \u2212left)"; break;
-        case pb::SetWheels::NO_ROTATION: text = "SetWheels, straight\nspeed " + Number(s.speed_left()); break;
-        default: text = "SetWheels\nleft " + Number(s.speed_left()) + ", right " + Number(s.speed_right()); break;
-      }
-      if (s.flip_if_negative_target_angle()) text += "\nnegated when TargetAngle < 0";
-      return text;
-    }
-    case pb::Node::kFuzzyLogic: return "FuzzyLogic" + FuzzySummary(type.fuzzy_logic());
-    case pb::Node::kBranch: return "Branch\ntakes connection " + std::to_string(type.branch().take());
-    case pb::Node::kNetwork: {
-      std::string text = "network";
-      if (node.nested() && !node.nested()->name().empty()) text += " \"" + node.nested()->name() + "\"";
-      const std::string target = TargetName(type.network().target());
-      if (!target.empty()) text += "\ntarget: " + target;
-      return text;
-    }
-    case pb::Node::TYPE_NOT_SET: break;
-  }
-  return std::string(node.type_name());
-}
-
-std::string EdgeLabel(const pb::Node& type, int k, int count) {
-  if (type.type_case() == pb::Node::kIfStatement) return k == 0 ? "true" : "false";
-  if (type.type_case() == pb::Node::kBranch) return k == type.branch().take() ? "take" : std::to_string(k);
-  return count > 1 ? std::to_string(k) : "";
+  return kNetworkFill;
 }
 
 class DotWriter {
@@ -141,17 +63,9 @@ class DotWriter {
       const Node& node = network.node(i);
       const std::string id = prefix + std::to_string(i);
       const bool on = reached && reachable[i];
-      pb::Node type;
-      node.WriteType(type, /*inline_files=*/false);
-      std::string label = (node.common.name.empty() ? "node " + std::to_string(i) : std::to_string(i) + ": " + node.common.name) + "\n" +
-                          Contents(node, type);
-      if (node.common.repeats > 1) label += "\nR = " + std::to_string(node.common.repeats);
-      if (node.common.cost_given) label += "\ncost " + Number(node.common.cost / double(kTicksPerAllowance));
-      const char* fill = type.type_case() == pb::Node::kIfStatement || type.type_case() == pb::Node::kBranch
-                             ? kJudgementFill
-                         : type.type_case() == pb::Node::kSetWheels  ? kWheelsFill
-                         : type.type_case() == pb::Node::kFuzzyLogic ? kFuzzyFill
-                                                                     : kNetworkFill;
+      const pb::Node type = TypeOf(node);
+      const std::string label = NodeLabel(node, i);
+      const char* fill = Fill(ShadeOf(type));
       std::string attributes = "label=" + Quoted(label) + ", fillcolor=\"" + (on ? fill : kUnreachedFill) + "\"";
       if (!on)
         attributes += std::string(", style=\"rounded,filled,dashed\", color=\"") + kUnreachedLine +
@@ -174,7 +88,7 @@ class DotWriter {
       }
       const auto& connections = node.common.connections;
       for (size_t k = 0; k < connections.size(); ++k) {
-        const std::string label_k = EdgeLabel(type, static_cast<int>(k), static_cast<int>(connections.size()));
+        const std::string label_k = ConnectionLabel(type, static_cast<int>(k), static_cast<int>(connections.size()));
         edges += "  " + id + " -> " + prefix + std::to_string(connections[k]) + " [" +
                  (label_k.empty() ? "" : "label=" + Quoted(label_k) + ", ") + "class=\"connection\"" + Unreached(on) +
                  "];\n";

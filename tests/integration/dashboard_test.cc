@@ -19,6 +19,8 @@
 #include <fstream>
 #include <limits>
 #include <optional>
+#include <tuple>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -197,16 +199,68 @@ constexpr char kChromium[] = "/usr/bin/chromium";
 // The page at `url` after its script ran, as headless Chromium dumps it. Chromium reaches
 // nothing but loopback: every other host name resolves to nothing, any other address goes
 // to a proxy on a closed local port, and its background services are off.
+// `what` is "--dump-dom" or "--screenshot=FILE" (with a --window-size).
+int RunChromium(const TempDir& dir, const std::string& url, const std::string& log, std::vector<std::string> what) {
+  std::vector<std::string> argv = {kChromium, "--headless=new", "--no-sandbox", "--disable-gpu", "--no-first-run",
+                                   "--disable-background-networking", "--disable-component-update", "--disable-sync",
+                                   "--disable-default-apps", "--disable-extensions", "--disable-domain-reliability",
+                                   "--no-pings", "--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1",
+                                   "--proxy-server=127.0.0.1:9", "--user-data-dir=" + (dir / "chromium"),
+                                   "--virtual-time-budget=3000"};
+  argv.insert(argv.end(), what.begin(), what.end());
+  argv.push_back(url);
+  Process chromium(argv, log);
+  return chromium.Wait(seconds(30));
+}
+
 std::string RenderedPage(const TempDir& dir, const std::string& url, const std::string& name = "chromium") {
   const std::string log = dir / (name + ".log");
-  Process chromium({kChromium, "--headless=new", "--no-sandbox", "--disable-gpu", "--no-first-run",
-                    "--disable-background-networking", "--disable-component-update", "--disable-sync",
-                    "--disable-default-apps", "--disable-extensions", "--disable-domain-reliability", "--no-pings",
-                    "--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1", "--proxy-server=127.0.0.1:9",
-                    "--user-data-dir=" + (dir / "chromium"), "--virtual-time-budget=3000", "--dump-dom", url},
-                   log);
-  EXPECT_EQ(chromium.Wait(seconds(30)), 0) << ReadText(log);
+  EXPECT_EQ(RunChromium(dir, url, log, {"--dump-dom"}), 0) << ReadText(log);
   return ReadText(log);
+}
+
+// Where screenshots go: $CGNP_TEST_ARTIFACTS/dashboard, else test-artifacts/dashboard in the
+// build folder (beside bin/).
+std::filesystem::path ArtifactsDir() {
+  const char* env = std::getenv("CGNP_TEST_ARTIFACTS");
+  const std::filesystem::path root =
+      env && *env ? std::filesystem::path(env) : std::filesystem::path(CoordinatorBinary()).parent_path().parent_path() / "test-artifacts";
+  std::filesystem::create_directories(root / "dashboard");
+  return root / "dashboard";
+}
+
+// A screenshot of `url` at `width` x `height` into the artifacts folder; returns its path.
+std::string Screenshot(const TempDir& dir, const std::string& url, const std::string& name, int width, int height) {
+  const std::string png = ArtifactsDir() / (name + ".png");
+  std::filesystem::remove(png);
+  const std::string log = dir / (name + ".log");
+  EXPECT_EQ(RunChromium(dir, url, log,
+                        {"--screenshot=" + png, "--window-size=" + std::to_string(width) + "," + std::to_string(height),
+                         "--hide-scrollbars"}),
+            0)
+      << ReadText(log);
+  return png;
+}
+
+// A finished run's files from tests/data/golden/STAGE in DIR: its summary.json (config_path
+// pointed at the stage's config here), its generations.csv with the seconds column it is
+// kept without put back, and its networks.
+void WriteGoldenRun(const std::string& stage, const std::filesystem::path& dir) {
+  std::filesystem::create_directories(dir);
+  json summary = json::parse(ReadText(SourcePath("tests/data/golden/" + stage + "/summary.json")));
+  const std::string config = SourcePath("configs/stages/" + stage + ".textproto");
+  if (std::filesystem::exists(config)) {   // the golden summaries are kept without it
+    summary["config_path"] = config;
+    summary.erase("config_content_hash");
+  }
+  std::ofstream(dir / "summary.json") << summary.dump(2) << "\n";
+  std::ifstream golden(SourcePath("tests/data/golden/" + stage + "/generations.csv"));
+  std::ofstream csv(dir / "generations.csv");
+  std::string line;
+  for (bool header = true; std::getline(golden, line); header = false) csv << line << (header ? ",seconds" : ",0") << "\n";
+  for (const char* network : {"best.textproto", "ga_best.textproto", "gen0_best.textproto"})
+    if (std::filesystem::exists(SourcePath("tests/data/golden/" + stage + "/" + network)))
+      std::filesystem::copy_file(SourcePath("tests/data/golden/" + stage + "/" + network), dir / network);
 }
 
 // The opening tag of the element whose id is `id` in a rendered page, "" when there is none.
@@ -236,15 +290,8 @@ std::string TextOf(const std::string& page, const std::string& id) {
 
 TEST_F(DashboardTest, TheRunsPageRendersTheTableInAHeadlessBrowser) {
   if (access(kChromium, X_OK) != 0) GTEST_SKIP() << kChromium << " is not installed (Debian's chromium)";
-  // A finished run's files: the smoke run's, pinned in tests/data/golden (whose
-  // generations.csv is kept without its seconds column, put back here).
-  std::filesystem::create_directories(dir_ / "runs/smoke");
-  std::filesystem::copy_file(SourcePath("tests/data/golden/smoke/summary.json"), dir_ / "runs/smoke/summary.json");
-  std::ifstream golden(SourcePath("tests/data/golden/smoke/generations.csv"));
-  std::ofstream csv(dir_ / "runs/smoke/generations.csv");
-  std::string line;
-  for (bool header = true; std::getline(golden, line); header = false) csv << line << (header ? ",seconds" : ",0") << "\n";
-  csv.close();
+  // A finished run's files: the smoke run's, pinned in tests/data/golden.
+  WriteGoldenRun("smoke", dir_ / "runs/smoke");
   StartDashboard();
   const std::string page = RenderedPage(dir_, "http://127.0.0.1:" + std::to_string(port_) + "/");
   EXPECT_NE(page.find("<tr data-id=\"folder/smoke\"><td><a href=\"/run?id=folder%2Fsmoke\">smoke</a></td>"),
@@ -288,6 +335,102 @@ TEST_F(DashboardTest, TheSeedsOfAStageAreOverlaidOnTheRunPage) {
   EXPECT_EQ(Attribute(seeds, "data-count"), "7");   // generations 0..4 and 2 hill-climbing rounds
   EXPECT_NE(page.find("class=\"band\""), std::string::npos) << "the band of one sd";
   EXPECT_NE(page.find("data-id=\"folder/stage/seed_2\""), std::string::npos);
+}
+
+// How many times `needle` occurs in `text`.
+int Occurrences(const std::string& text, const std::string& needle) {
+  int n = 0;
+  for (std::size_t at = text.find(needle); at != std::string::npos; at = text.find(needle, at + needle.size())) ++n;
+  return n;
+}
+
+// The element whose id is `id`, from its opening tag to the first `close` after it.
+std::string Element(const std::string& page, const std::string& id, const std::string& close) {
+  const std::string tag = Tag(page, id);
+  if (tag.empty()) return "";
+  const std::size_t from = page.find(tag);
+  return page.substr(from, page.find(close, from) - from);
+}
+
+// What `cgnp-worker eval` says shot `shot` of `scenario` ended as: the count that playing
+// shots 0..shot added to playing shots 0..shot-1.
+std::string EvalOutcome(const TempDir& dir, const std::string& network, const std::string& scenario, int shot,
+                        std::uint64_t seed) {
+  const auto metrics = [&](int shots) {
+    if (shots == 0) return json{{"saves", 0}, {"goals", 0}, {"timeouts", 0}};
+    const std::string log = dir / ("eval_" + std::to_string(shots) + ".json");
+    Process eval({WorkerBinary(), "eval", "--network", network, "--scenario", scenario, "--shots", std::to_string(shots),
+                  "--seed", std::to_string(seed)},
+                 log);
+    EXPECT_EQ(eval.Wait(seconds(60)), 0) << ReadText(log);
+    return json::parse(ReadText(log))["metrics"];
+  };
+  const json before = metrics(shot), after = metrics(shot + 1);
+  for (const auto& [metric, outcome] : {std::pair{"saves", "save"}, {"goals", "goal"}, {"timeouts", "timeout"}})
+    if (after[metric].get<double>() > before[metric].get<double>()) return outcome;
+  return "";
+}
+
+// A finished keeper run (the stage's pinned outputs): its best network drawn, level by
+// level, as many nodes as `cgnp-worker describe` counts; a replay of one of its shots played
+// to its end in the browser, ending as `cgnp-worker eval` scores that shot; screenshots of the
+// page at desktop and phone sizes.
+TEST_F(DashboardTest, TheBestNetworkIsDrawnAndAReplayEndsAsTheEvaluationScoresTheShot) {
+  if (access(kChromium, X_OK) != 0) GTEST_SKIP() << kChromium << " is not installed (Debian's chromium)";
+  const std::string dir = dir_ / "runs/keeper";
+  WriteGoldenRun("keeper", dir);
+  StartDashboard();
+  const std::string best = dir + "/best.textproto";
+  const json graph = GetJson("/api/network?id=folder%2Fkeeper");
+  ASSERT_FALSE(graph.is_null()) << Get("/api/network?id=folder%2Fkeeper")->body;
+  const std::string describe_log = dir_ / "describe.json";
+  Process describe({WorkerBinary(), "describe", "--network", best}, describe_log);
+  ASSERT_EQ(describe.Wait(seconds(30)), 0) << ReadText(describe_log);
+  const json described = json::parse(ReadText(describe_log));
+  int top = 0;
+  for (const json& node : described["nodes"]) top += node["layer"] == 1;
+  EXPECT_EQ(graph["graph"]["node_count"], described["node_count"]);
+  ASSERT_EQ(graph["graph"]["nodes"].size(), static_cast<std::size_t>(top));
+
+  // Shot 2 of the training's scenario and seed, played at 16 times its speed.
+  const int shot = 2;
+  const json replay = GetJson("/api/replay?id=folder%2Fkeeper&shot=2");
+  ASSERT_FALSE(replay.is_null());
+  const std::string scenario = dir_.File("replayed.textproto", replay["scenario_text"].get<std::string>());
+  const std::string expected = EvalOutcome(dir_, best, scenario, shot, replay["seed"].get<std::uint64_t>());
+  ASSERT_FALSE(expected.empty());
+  EXPECT_EQ(replay["outcome"], expected);
+
+  const std::string url = "http://127.0.0.1:" + std::to_string(port_) + "/run?id=folder%2Fkeeper&shot=2&play=1&speed=16";
+  const std::string page = RenderedPage(dir_, url, "render_replay");
+  const std::string network = Element(page, "network", "</svg>");
+  ASSERT_FALSE(network.empty()) << page;
+  EXPECT_EQ(Attribute(Tag(page, "network"), "data-nodes"), std::to_string(top));
+  EXPECT_EQ(Occurrences(network, "<g class=\"node "), top) << network;
+  EXPECT_GT(Occurrences(network, "<g class=\"node judgement"), 0);
+  EXPECT_GT(Occurrences(network, "<g class=\"node processing"), 0);
+  EXPECT_NE(network.find(">true</text>"), std::string::npos) << "an IfStatement's branches labelled";
+  const std::string field = Tag(page, "field");
+  EXPECT_EQ(Attribute(field, "data-frames"), std::to_string(replay["frames"].size())) << field;
+  EXPECT_EQ(Attribute(field, "data-frame"), std::to_string(replay["frames"].size() - 1)) << "played to its end";
+  EXPECT_EQ(Attribute(field, "data-outcome"), expected);
+  EXPECT_EQ(Occurrences(network, "acted"), 1) << "the node that acted last, marked";
+
+  // A nested network's level, as a click on its node opens it (?graph= opens it at once).
+  std::size_t nested = 0;
+  while (nested < graph["graph"]["nodes"].size() && !graph["graph"]["nodes"][nested].contains("network")) ++nested;
+  ASSERT_LT(nested, graph["graph"]["nodes"].size());
+  const json& inner = graph["graph"]["nodes"][nested]["network"];
+  const std::string level = "nodes%5B" + std::to_string(nested) + "%5D.network.";
+  const std::string opened = RenderedPage(
+      dir_, "http://127.0.0.1:" + std::to_string(port_) + "/run?id=folder%2Fkeeper&graph=" + level, "render_nested");
+  EXPECT_EQ(Attribute(Tag(opened, "network"), "data-nodes"), std::to_string(inner["nodes"].size()));
+  EXPECT_EQ(Occurrences(Element(opened, "network", "</svg>"), "<g class=\"node "), int(inner["nodes"].size()));
+
+  for (const auto& [name, width, height] : {std::tuple{"run_page_desktop", 1280, 2400}, {"run_page_phone", 390, 3200}}) {
+    const std::string png = Screenshot(dir_, url, name, width, height);
+    EXPECT_GT(std::filesystem::exists(png) ? std::filesystem::file_size(png) : 0, 10000u) << png;
+  }
 }
 
 // A rogue participant on the run's domain, writing cgnp_generation under a real run's id.

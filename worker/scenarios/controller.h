@@ -24,9 +24,10 @@ class Controller {
     network_->Reset();
   }
 
-  void Control(long step) {
+  // Runs an execution when `step` is a control step; `trace` (may be null) sees its steps.
+  void Control(long step, TraceSink* trace = nullptr) {
     if (step % period_ != 0) return;
-    ExecutionContext ctx{env_, pb::TARGET_BALL, nullptr, 1};
+    ExecutionContext ctx{env_, pb::TARGET_BALL, trace, 1};
     network_->Execute(ctx);
   }
 

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cgnp/network.h"
+#include "cgnp/trace.h"
 #include "proto/scenario.pb.h"
 #include "sim/world.h"
 
@@ -29,13 +30,17 @@ struct Evaluation {
 // The fitness's key beside the metrics in JSON (EvaluationToJson, heldout.json).
 inline constexpr char kFitness[] = "fitness";
 
-// Sees every step of an evaluation (for pictures); Cut marks a break in the trails, such as
-// a reset between shots.
+// Sees every step of an evaluation (for pictures and replays); Cut marks a break in the
+// trails, such as a reset between shots. `trace` is where the network of robot 0 (the
+// keeper, the pursuer) writes its execution steps (cgnp/trace.h), or null for none: the
+// steps of one control step come before that step's Frame. It only observes: results are
+// the same with and without it.
 class EpisodeRecorder {
  public:
   virtual ~EpisodeRecorder() = default;
   virtual void Frame(const sim::SoccerWorld& world) = 0;
   virtual void Cut() {}
+  virtual TraceSink* trace() { return nullptr; }
 };
 
 // The seed `eval` uses when none is given: the pursuit scenario's grid without jitter, and

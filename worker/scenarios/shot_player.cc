@@ -72,7 +72,7 @@ bool BallInGoal(const sim::Point& ball) {
 }
 
 void ShotPlayer::Step() {
-  if (keeper_) keeper_->Control(step_);
+  if (keeper_) keeper_->Control(step_, recorder_ ? recorder_->trace() : nullptr);
   ++step_;
   world_.Step();
   if (recorder_) recorder_->Frame(world_);

@@ -76,7 +76,7 @@ RobotTrack PursueOnce(Network& network, const PursuitStart& run, const sim::Plat
   RobotTrack t;
   t.last_angle = std::fabs(controller.env().Read(var::kTargetAngle, pb::TARGET_BALL));
   for (long step = 0; step < limit && t.contact_step < 0; ++step) {
-    controller.Control(step);
+    controller.Control(step, recorder ? recorder->trace() : nullptr);
     world.Step();
     if (recorder) recorder->Frame(world);
     const double angle = std::fabs(controller.env().Read(var::kTargetAngle, pb::TARGET_BALL));

@@ -54,7 +54,8 @@ Evaluation RunTargetRotation(const Network* network, const pb::Scenario& scenari
   const long limit = std::lround(r.time_limit_s() / sim::kStepSeconds);
   std::vector<double> angle_sums(r.robots(), 0.0), final_angles(r.robots(), 0.0);
   for (long step = 0; step < limit; ++step) {
-    for (auto& c : controllers) c->Control(step);
+    TraceSink* trace = recorder ? recorder->trace() : nullptr;   // robot 0's
+    for (size_t i = 0; i < controllers.size(); ++i) controllers[i]->Control(step, i == 0 ? trace : nullptr);
     world.Step();
     if (recorder) recorder->Frame(world);
     for (int i = 0; i < r.robots(); ++i) {

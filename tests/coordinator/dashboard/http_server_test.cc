@@ -52,7 +52,7 @@ TEST(HttpServerTest, ServesThePagesAndTheJson) {
   EXPECT_EQ(page->status, 200);
   EXPECT_NE(page->body.find("<table id=\"runs\">"), std::string::npos);
   EXPECT_NE(page->get_header_value("Content-Security-Policy").find("default-src 'self'"), std::string::npos);
-  for (const char* path : {"/run?id=dds/smoke-1", "/app.js", "/style.css"}) {
+  for (const char* path : {"/run?id=dds/smoke-1", "/app.js", "/network.js", "/replay.js", "/style.css"}) {
     const auto r = client.Get(path);
     ASSERT_TRUE(r) << path;
     EXPECT_EQ(r->status, 200) << path;
@@ -65,6 +65,11 @@ TEST(HttpServerTest, ServesThePagesAndTheJson) {
   ASSERT_TRUE(run);
   EXPECT_EQ(nlohmann::json::parse(run->body)["run"]["stage"], "smoke");
   EXPECT_EQ(client.Get("/api/run?id=dds/nobody")->status, 404);
+  const auto network = client.Get("/api/network?id=dds%2Fsmoke-1");   // not on the domain
+  ASSERT_TRUE(network);
+  EXPECT_EQ(network->status, 409);
+  EXPECT_EQ(network->get_header_value("Content-Type"), "application/json");
+  EXPECT_EQ(client.Get("/api/replay?id=folder%2Fnobody")->status, 404);
   EXPECT_EQ(client.Get("/nothing")->status, 404);
 }
 
