@@ -66,6 +66,7 @@ function drawLevel(el, level, prefix) {
   }
   el.setAttribute('viewBox', '0 0 ' + width + ' ' + y);
   el.style.maxWidth = width + 'px';
+  el.style.minWidth = Math.min(width, 560) + 'px';   // on a phone: readable, scrolled sideways
   const edges = svg(el, 'g', {class: 'edges'});
   const s = pos[level.start];
   if (s) {

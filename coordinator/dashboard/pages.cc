@@ -136,7 +136,6 @@ td.alive.no { color: #b3261e; font-weight: 600; }
 .key.hc::before { background: #f3ecd8; }
 .key::before { content: ""; display: inline-block; width: 1.2em; height: 0.5em; margin-right: 0.3em; }
 #network-crumbs { margin: 0 0 0.4rem; font-size: 0.9rem; }
-.graph svg { min-width: 320px; }
 svg .node rect { stroke: #333; stroke-width: 1; }
 svg .node text { font-size: 11px; fill: #1d2433; }
 svg .node text.head { font-weight: 600; }

@@ -382,7 +382,7 @@ TEST_F(DashboardTest, TheBestNetworkIsDrawnAndAReplayEndsAsTheEvaluationScoresTh
   StartDashboard();
   const std::string best = dir + "/best.textproto";
   const json graph = GetJson("/api/network?id=folder%2Fkeeper");
-  ASSERT_FALSE(graph.is_null()) << Get("/api/network?id=folder%2Fkeeper")->body;
+  ASSERT_FALSE(graph.is_null());
   const std::string describe_log = dir_ / "describe.json";
   Process describe({WorkerBinary(), "describe", "--network", best}, describe_log);
   ASSERT_EQ(describe.Wait(seconds(30)), 0) << ReadText(describe_log);
@@ -427,7 +427,7 @@ TEST_F(DashboardTest, TheBestNetworkIsDrawnAndAReplayEndsAsTheEvaluationScoresTh
   EXPECT_EQ(Attribute(Tag(opened, "network"), "data-nodes"), std::to_string(inner["nodes"].size()));
   EXPECT_EQ(Occurrences(Element(opened, "network", "</svg>"), "<g class=\"node "), int(inner["nodes"].size()));
 
-  for (const auto& [name, width, height] : {std::tuple{"run_page_desktop", 1280, 2400}, {"run_page_phone", 390, 3200}}) {
+  for (const auto& [name, width, height] : {std::tuple{"run_page_desktop", 1280, 2400}, {"run_page_phone", 390, 2300}}) {
     const std::string png = Screenshot(dir_, url, name, width, height);
     EXPECT_GT(std::filesystem::exists(png) ? std::filesystem::file_size(png) : 0, 10000u) << png;
   }
