@@ -156,10 +156,16 @@ function highlightNodes(frame) {
   }
 }
 
+// A folder run under way has gen0_best, then ga_best, then best: until it has its best (or
+// any network, for a run before generation 0 ends) the graph is fetched again now and then.
+const kNetworkPollMs = 10000;
+
 async function loadNetwork() {
   const message = document.getElementById('network-message');
+  const id = query.get('id') ?? '';
+  const again = () => { if (id.startsWith('folder/') && !query.get('network')) setTimeout(loadNetwork, kNetworkPollMs); };
   try {
-    const params = {id: query.get('id') ?? ''};
+    const params = {id};
     if (query.get('network')) params.network = query.get('network');
     const data = await getJson('/api/network', params);
     graphState.graph = data.graph;
@@ -168,10 +174,10 @@ async function loadNetwork() {
     el.dataset.total = data.graph.node_count;
     message.textContent = '';
     showLevel(levelAt(data.graph, graphState.level) ? graphState.level : '');
-    return true;
+    if (data.file !== 'best.textproto') again();
   } catch (e) {
     message.textContent = 'No network drawn: ' + String(e.message || e);
-    return false;
+    again();
   }
 }
 
