@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include "command_runner.h"
 
 namespace cgnp {
@@ -44,6 +46,26 @@ TEST(TrainingConfigTest, GivingTheDefaultsOutrightHashesAsLeavingThemUnset) {
   TempDir a, b;
   EXPECT_EQ(PlanWithGa(a, "generations: 40 p_crossover: 0.6 p_mutation: 0.08").config_hash,
             PlanWithGa(b, "").config_hash);
+}
+
+// LoadTrainingScenario reads what LoadTrainingPlan trains on, the template left unread: the
+// same resolved scenario and evaluation seed for every stage and preset.
+TEST(TrainingConfigTest, TheTrainingScenarioIsThePlansWithoutItsNetwork) {
+  const char* before = std::getenv("CGNP_STAGES");
+  const std::string stages_before = before ? before : "";
+  ::setenv("CGNP_STAGES", Source("tests/data/golden").c_str(), 1);   // the keeper templates' stages
+  for (const char* stage : {"pursuit", "rotation", "defending", "keeper", "keeper_thesis_conditions"})
+    for (const char* preset : {"", "tiny", "quick"}) {
+      const std::string config = Source(std::string("configs/stages/") + stage + ".textproto");
+      const TrainingPlan plan = LoadTrainingPlan(config, preset, std::nullopt);
+      const TrainingScenario trained = LoadTrainingScenario(config, preset);
+      EXPECT_EQ(trained.scenario.SerializeAsString(), plan.definition.scenario().SerializeAsString())
+          << stage << " " << preset;
+      EXPECT_EQ(trained.evaluation_seed, plan.definition.evaluation_seed()) << stage << " " << preset;
+    }
+  ::unsetenv("CGNP_STAGES");
+  EXPECT_NO_THROW(LoadTrainingScenario(Source("configs/stages/keeper.textproto"), "tiny")) << "without its stages";
+  if (before) ::setenv("CGNP_STAGES", stages_before.c_str(), 1);
 }
 
 }  // namespace
