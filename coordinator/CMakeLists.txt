@@ -19,11 +19,13 @@ add_library(cgnp_training STATIC
   hill_climbing.cc
   result_cache.cc
   result_verifier.cc
+  shot_slicing.cc
   training_config.cc
   in_process_evaluator.cc
   run_outputs/checkpoint_file.cc
   run_outputs/generations_csv.cc
   run_outputs/summary.cc
+  run_outputs/climber_summary.cc
   run_outputs/seeds_file.cc
   run_state.cc
   trainer.cc

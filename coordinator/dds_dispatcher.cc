@@ -207,7 +207,10 @@ void DdsDispatcher::Dispatch() {
   if (schedule_.pending_count() == 0) return;
   for (const DispatchSchedule::Assignment& a : schedule_.Assign(registry_, ReadyWorkers(), Clock::now())) {
     dds::TaskBatchMsg batch{a.worker, run_id_, content_hash_, {}};
-    for (size_t i : a.tasks) batch.tasks.push_back(dds::TaskMsg{(*tasks_)[i].task_id, (*tasks_)[i].genome});
+    for (size_t i : a.tasks) {
+      const EvaluationTask& t = (*tasks_)[i];
+      batch.tasks.push_back(dds::TaskMsg{t.task_id, t.genome, t.block ? t.block->begin : 0, t.block ? t.block->end : 0});
+    }
     dds::Write(task_writers_[a.worker].get(), batch);
     seen_.insert(a.worker);
     tasks_sent_ += batch.tasks.size();

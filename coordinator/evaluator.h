@@ -2,6 +2,7 @@
 #define CGNP_COORDINATOR_EVALUATOR_H_
 
 #include <cstdint>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -10,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cgnp/genome.h"
+#include "task/shot_block.h"
 #include "task/task_result.h"
 
 namespace cgnp {
@@ -18,6 +20,7 @@ struct EvaluationTask {
   std::uint64_t task_id;   // unique within the run
   Genome genome;
   std::set<std::string> avoid = {};   // workers that must not evaluate it (verification)
+  std::optional<ShotBlock> block = {};  // a slice of the evaluation (shot_slicing.h); none: all of it
 };
 
 // The run cannot go on: a task failed too often, or no worker came. Exit status 3.
@@ -51,6 +54,22 @@ class Evaluator {
   // one: it gets no more tasks and its results are dropped from then on.
   virtual std::vector<std::string> quarantined() const { return {}; }
   virtual void Quarantine(const std::string& /*worker*/) {}
+};
+
+// An evaluator around another (ResultVerifier, SlicingEvaluator): what it does not override
+// is the inner one's.
+class EvaluatorAround : public Evaluator {
+ public:
+  explicit EvaluatorAround(Evaluator& inner) : inner_(inner) {}
+
+  nlohmann::json Counters() const override { return inner_.Counters(); }
+  int workers_seen() const override { return inner_.workers_seen(); }
+  int workers_alive() const override { return inner_.workers_alive(); }
+  std::vector<std::string> quarantined() const override { return inner_.quarantined(); }
+  void Quarantine(const std::string& worker) override { inner_.Quarantine(worker); }
+
+ protected:
+  Evaluator& inner_;
 };
 
 }  // namespace cgnp

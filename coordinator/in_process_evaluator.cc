@@ -12,7 +12,7 @@ std::vector<TaskResult> InProcessEvaluator::EvaluateAll(const std::vector<Evalua
     pool_.Submit([this, &tasks, &results, i] {
       if (interrupted_ && *interrupted_) return;
       for (int attempt = 0; attempt < max_failures_; ++attempt) {
-        results[i] = evaluator_.Evaluate(tasks[i].genome);
+        results[i] = evaluator_.Evaluate(tasks[i].genome, tasks[i].block);
         if (results[i].ok) break;
       }
     });

@@ -48,6 +48,10 @@ int main(int argc, char** argv) {
                   "result is quarantined and the run ends as if it had never taken part (default: the "
                   "config's dispatch.verify_fraction, 0)")
       ->check(FiniteRange(0.0, 1.0));
+  cmd->add_option("--shot-slices", train.shot_slices,
+                  "Cut each evaluation into K slices of its runs (1..256) or auto, evaluated as tasks of their "
+                  "own and reduced bit-identically; target pursuit only (default: the config's "
+                  "dispatch.shot_slices, 1)");
 
   cgnp::MonitorOptions monitor;
   CLI::App* mon = app.add_subcommand("monitor", "List the runs on a DDS domain and follow them");

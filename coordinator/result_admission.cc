@@ -1,5 +1,6 @@
 #include "result_admission.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <spdlog/spdlog.h>
@@ -14,6 +15,7 @@ TaskResult ResultOf(const dds::ResultMsg& r, const std::string& worker) {
   out.seconds = r.seconds;
   out.worker = worker;
   for (const auto& [name, value] : r.metrics) out.metrics[name] = value;
+  out.block_records = r.block_records;
   return out;
 }
 
@@ -44,6 +46,8 @@ bool ResultAdmission::AdmitBatch(const dds::ResultBatchMsg& batch, const WorkerR
 ResultAdmission::Verdict ResultAdmission::Judge(const dds::ResultMsg& r, const std::string& worker,
                                                 const DispatchSchedule& schedule) const {
   if (r.ok && !std::isfinite(r.fitness)) return Verdict::kMalformed;
+  if (r.ok && std::any_of(r.block_records.begin(), r.block_records.end(), [](double v) { return !std::isfinite(v); }))
+    return Verdict::kMalformed;
   const std::optional<size_t> i = schedule.IndexOf(r.task_id);
   if (!i) return Verdict::kUnknownTask;
   const DispatchSchedule::TaskState& t = schedule.state(*i);

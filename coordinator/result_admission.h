@@ -19,7 +19,7 @@ namespace cgnp {
 // A result batch is dropped whole (and its results counted) when it is of another run, when
 // its worker is quarantined, or when it claims a worker id that another participant
 // advertised (an impostor). Each result of an admitted batch frees its worker's slot, then
-// is dropped and counted when it is malformed (ok with a fitness that is not finite: as if
+// is dropped and counted when it is malformed (ok with a fitness, or a shot slice's record, that is not finite: as if
 // never received, the deadline sends the task elsewhere), of a task not in this call, of a
 // task done already (the first result wins; determinism makes any copy as good as another),
 // or from a worker the task was never sent to. What is left is believed: an error result is

@@ -1,5 +1,7 @@
 #include "result_cache.h"
 
+#include <algorithm>
+
 namespace cgnp {
 
 const ResultCache::Entry* ResultCache::Find(const Genome& genome) const {
@@ -15,7 +17,9 @@ void ResultCache::Absorb(ResultCache&& other) {
 std::vector<Genome> ResultCache::From(const std::string& worker) const {
   std::vector<Genome> out;
   for (const auto& [genome, entry] : entries_)
-    if (entry.worker == worker) out.push_back(genome);
+    if (entry.worker == worker ||
+        std::find(entry.block_workers.begin(), entry.block_workers.end(), worker) != entry.block_workers.end())
+      out.push_back(genome);
   return out;
 }
 
@@ -26,13 +30,14 @@ void ResultCache::SaveTo(google::protobuf::RepeatedPtrField<pb::CachedResult>* o
     r->set_fitness(entry.fitness);
     for (const auto& [name, value] : entry.metrics) (*r->mutable_metrics())[name] = value;
     r->set_worker(entry.worker);
+    for (const std::string& w : entry.block_workers) r->add_block_workers(w);
   }
 }
 
 void ResultCache::LoadFrom(const google::protobuf::RepeatedPtrField<pb::CachedResult>& in) {
   entries_.clear();
   for (const pb::CachedResult& r : in) {
-    Entry entry{r.fitness(), {}, r.worker()};
+    Entry entry{r.fitness(), {}, r.worker(), {r.block_workers().begin(), r.block_workers().end()}};
     for (const auto& [name, value] : r.metrics()) entry.metrics[name] = value;
     entries_[Genome(r.genome().begin(), r.genome().end())] = std::move(entry);
   }

@@ -19,8 +19,9 @@ class ResultCache {
     double fitness = 0;
     std::map<std::string, double> metrics;
     std::string worker;   // who computed it ("" in-process)
+    std::vector<std::string> block_workers = {};   // of a result reduced from shot slices: every slice's
 
-    static Entry Of(const TaskResult& r) { return {r.fitness, r.metrics, r.worker}; }
+    static Entry Of(const TaskResult& r) { return {r.fitness, r.metrics, r.worker, r.block_workers}; }
     // The same value, bit for bit, whoever computed it.
     bool SameValue(const Entry& other) const { return fitness == other.fitness && metrics == other.metrics; }
   };
@@ -30,7 +31,7 @@ class ResultCache {
   size_t size() const { return entries_.size(); }
   // Moves every entry of `other` in (replacing its own for the same genomes).
   void Absorb(ResultCache&& other);
-  // The genomes whose results came from `worker`.
+  // The genomes whose results came (wholly or in part, a slice) from `worker`.
   std::vector<Genome> From(const std::string& worker) const;
 
   // For checkpoints, in genome order (so the bytes do not depend on insertion order).

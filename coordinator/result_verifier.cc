@@ -18,10 +18,10 @@ constexpr int kSecondCopy = 1, kThirdCopy = 2, kRedoCopy = 3;
 }  // namespace
 
 bool SameResult(const TaskResult& a, const TaskResult& b) {
-  return a.ok == b.ok && a.fitness == b.fitness && a.metrics == b.metrics;
+  return a.ok == b.ok && a.fitness == b.fitness && a.metrics == b.metrics && a.block_records == b.block_records;
 }
 
-ResultVerifier::ResultVerifier(Evaluator& inner, double fraction) : inner_(inner), fraction_(fraction) {}
+ResultVerifier::ResultVerifier(Evaluator& inner, double fraction) : EvaluatorAround(inner), fraction_(fraction) {}
 
 bool ResultVerifier::Chosen(std::uint64_t task_id, double fraction) {
   if (fraction <= 0) return false;
@@ -33,7 +33,8 @@ bool ResultVerifier::Chosen(std::uint64_t task_id, double fraction) {
 std::vector<TaskResult> ResultVerifier::EvaluateCopies(const std::vector<EvaluationTask>& tasks,
                                                        const std::vector<std::set<std::string>>& avoid, int copy) {
   std::vector<EvaluationTask> copies;
-  for (size_t k = 0; k < tasks.size(); ++k) copies.push_back({CopyId(tasks[k].task_id, copy), tasks[k].genome, avoid[k]});
+  for (size_t k = 0; k < tasks.size(); ++k)   // a shot slice's copy is of the same slice
+    copies.push_back({CopyId(tasks[k].task_id, copy), tasks[k].genome, avoid[k], tasks[k].block});
   return inner_.EvaluateAll(copies);
 }
 

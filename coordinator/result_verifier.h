@@ -20,16 +20,12 @@ namespace cgnp {
 //     elsewhere, so what EvaluateAll returns never holds a quarantined worker's result.
 // Results of earlier calls from a worker caught now are the trainer's to redo
 // (Trainer::RedoQuarantinedResults).
-class ResultVerifier : public Evaluator {
+class ResultVerifier : public EvaluatorAround {
  public:
   ResultVerifier(Evaluator& inner, double fraction);
 
   std::vector<TaskResult> EvaluateAll(const std::vector<EvaluationTask>& tasks) override;
   nlohmann::json Counters() const override;
-  int workers_seen() const override { return inner_.workers_seen(); }
-  int workers_alive() const override { return inner_.workers_alive(); }
-  std::vector<std::string> quarantined() const override { return inner_.quarantined(); }
-  void Quarantine(const std::string& worker) override { inner_.Quarantine(worker); }
 
   // Whether task `task_id` is among those verified at `fraction`.
   static bool Chosen(std::uint64_t task_id, double fraction);
@@ -48,12 +44,12 @@ class ResultVerifier : public Evaluator {
   // Evaluates again, elsewhere, every result in `results` from a quarantined worker.
   void RedoQuarantined(const std::vector<EvaluationTask>& tasks, std::vector<TaskResult>& results);
 
-  Evaluator& inner_;
   double fraction_;
   std::uint64_t verified_ = 0, disagreements_ = 0;
 };
 
-// Whether two results of one task are the same, bit for bit (fitness and metrics).
+// Whether two results of one task are the same, bit for bit (fitness, metrics and a shot
+// slice's records).
 bool SameResult(const TaskResult& a, const TaskResult& b);
 
 }  // namespace cgnp

@@ -51,6 +51,7 @@ pb::Checkpoint RunState::ToCheckpoint(const std::string& config_hash, double tra
   c.set_hc_local_max_reached(s.hc_local_max);
   c.set_evaluations(s.evaluations);
   for (std::uint64_t n : s.climber_evaluations) c.add_climber_evaluations(n);
+  for (int n : s.climber_moves) c.add_climber_moves(n);
   c.set_ga_best_fitness(s.ga_best);
   c.set_optimizer_state(s.optimizer->SaveState());
   c.set_next_task_id(next_task_id);
@@ -74,6 +75,7 @@ RunState RunState::FromCheckpoint(const pb::Checkpoint& c, const TrainingPlan& p
   s.hc_local_max = c.hc_local_max_reached();
   s.evaluations = c.evaluations();
   s.climber_evaluations.assign(c.climber_evaluations().begin(), c.climber_evaluations().end());
+  s.climber_moves.assign(c.climber_moves().begin(), c.climber_moves().end());
   s.ga_best = c.ga_best_fitness();
   s.rows = CheckpointRows(c, where);
   state.next_task_id = c.next_task_id();

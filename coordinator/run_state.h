@@ -37,6 +37,8 @@ struct SearchState {
   // Of those, the hill-climbing rounds' per climber (climbers' order): a neighbour shared by
   // several climbers counts for the first that asked for it. Empty before the first round.
   std::vector<std::uint64_t> climber_evaluations;
+  // The rounds in which each climber moved (climbers' order). Empty before the first round.
+  std::vector<int> climber_moves;
   double ga_best = 0;                     // the final population's best, once the GA is done
   std::vector<GenerationRow> rows;        // generations.csv so far
 };

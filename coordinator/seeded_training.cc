@@ -70,6 +70,7 @@ std::vector<std::string> ChildArguments(const TrainOptions& o, std::uint64_t see
   if (!o.dds_config.empty()) args.insert(args.end(), {"--dds-config", o.dds_config});
   if (o.optimizer) args.insert(args.end(), {"--optimizer", *o.optimizer});
   if (o.verify_fraction) args.insert(args.end(), {"--verify-fraction", std::to_string(*o.verify_fraction)});
+  if (o.shot_slices) args.insert(args.end(), {"--shot-slices", *o.shot_slices});
   if (o.in_process) args.insert(args.end(), {"--in-process", "--threads", std::to_string(threads_each)});
   const bool resumable = run.status != "pending" || fs::is_regular_file(JoinPath(dir, "checkpoint.pb"));
   args.push_back(o.resume && resumable ? "--resume" : "--force");

@@ -21,6 +21,7 @@
 #include "local_workers.h"
 #include "trainer.h"
 #include "seeded_training.h"
+#include "shot_slicing.h"
 #include "space_reserve.h"
 #include "training_config.h"
 #include "util/input_error.h"
@@ -127,6 +128,11 @@ int RunTrain(const TrainOptions& options) {
   // After the config's hash: verification never changes results, so a run may be resumed with
   // or without it.
   if (options.verify_fraction) plan.config.mutable_dispatch()->set_verify_fraction(*options.verify_fraction);
+  // Slices never change results either.
+  if (options.shot_slices) {
+    SetShotSlices(*options.shot_slices, "--shot-slices", *plan.config.mutable_dispatch());
+    CheckShotSlices(plan.config.dispatch(), plan.definition.scenario(), "--shot-slices");
+  }
   PrepareOutDir(options, "checkpoint.pb");
   SetUpLogging(options.out);
   SpaceReserve reserve(options.out);
@@ -148,8 +154,16 @@ int RunTrain(const TrainOptions& options) {
     dds = std::make_unique<DdsTraining>(plan, options, &g_interrupted, &console);
     progress = dds.get();
   }
-  Evaluator& eval = evaluator ? *evaluator : dds->evaluator();
-  Trainer trainer(plan, eval, options.out, progress);
+  Evaluator& farm = evaluator ? *evaluator : dds->evaluator();
+  const int in_process_threads = options.in_process ? ThreadsOrUsableCores(options.threads) : 0;
+  SlicingEvaluator slicing(farm, plan.definition.scenario(), ShotSlices(plan.config.dispatch()), [&farm, in_process_threads] {
+    return in_process_threads > 0 ? in_process_threads : farm.workers_alive();
+  });
+  if (ShotSlices(plan.config.dispatch()) != 1)
+    spdlog::info("shot slices: {}", ShotSlices(plan.config.dispatch()) == 0
+                                        ? std::string("auto (AutoSlices)")
+                                        : std::to_string(ShotSlices(plan.config.dispatch())) + " per evaluation");
+  Trainer trainer(plan, slicing, options.out, progress);
   try {
     const TrainingOutcome outcome = trainer.Run(options.resume);
     spdlog::info("done: best fitness {:.17g} (GA {:.17g}, hill climbing {:.17g}, local maximum {}), {} evaluations",

@@ -22,6 +22,7 @@ struct TrainOptions {
   std::string dds_config;
   std::string worker_binary;   // for --local-workers; default: cgnp-worker beside this binary
   std::optional<double> verify_fraction;   // overrides dispatch.verify_fraction
+  std::optional<std::string> shot_slices;  // "auto" or K: overrides dispatch.shot_slices
   std::optional<std::string> optimizer;   // overrides ga.optimizer (kept in summary.json)
   int seeds = 1;            // independent runs of GA seeds seed, seed+1, ... (seeded_training.h)
 };

@@ -158,7 +158,9 @@ void Trainer::RunHillClimbing() {
       per_climber.emplace_back(fitness.begin() + k, fitness.begin() + k + n.size());
       k += n.size();
     }
+    const std::vector<Individual> before = search().climbers;
     search().hc_local_max = !ClimbOneRound(search().climbers, neighbours, per_climber);
+    CountClimberMoves(before);
     ++search().hc_round;
     AddRow(generations + search().hc_round, search().climbers, Seconds(row_started_));
     SaveCheckpoint();
@@ -174,6 +176,24 @@ void Trainer::CountClimberEvaluations(const std::vector<std::vector<Genome>>& ne
   for (size_t c = 0; c < neighbours.size(); ++c)
     for (const Genome& g : neighbours[c])
       if (!search().cache.Find(g) && seen.insert(g).second) ++counts[c];
+}
+
+void Trainer::CountClimberMoves(const std::vector<Individual>& before) {
+  std::vector<int>& moves = search().climber_moves;
+  moves.resize(before.size(), 0);
+  for (size_t c = 0; c < before.size(); ++c)
+    if (search().climbers[c].fitness > before[c].fitness) ++moves[c];
+}
+
+std::vector<ClimberSummary> Trainer::ClimberAccounts() const {
+  const SearchState& s = search();
+  if (s.climbers.empty()) return {};
+  // The climbers started as the best distinct genomes of the final GA population, which
+  // hill climbing leaves as it is: chosen again, they are where each climber began.
+  std::vector<double> start, end;
+  for (const Individual& c : Climbers(s.population, s.climbers.size())) start.push_back(c.fitness);
+  for (const Individual& c : s.climbers) end.push_back(c.fitness);
+  return SummariseClimbers(start, end, s.climber_evaluations, s.climber_moves);
 }
 
 const Individual& Trainer::BestOf(const std::vector<Individual>& individuals) {
@@ -289,6 +309,7 @@ RunSummary Trainer::SummaryOfRun(const std::string& status) const {
   s.ga_evaluations = search().rows.size() > generations ? search().rows[generations].evaluations : s.evaluations;
   s.hc_evaluations = s.evaluations - s.ga_evaluations;
   s.climber_evaluations = search().climber_evaluations;
+  s.climbers = ClimberAccounts();
   s.wall_seconds = TrainingSeconds();
   s.workers_seen = evaluator_.workers_seen();
   s.dispatch = evaluator_.Counters();

@@ -58,6 +58,10 @@ class Trainer {
   void RunHillClimbing();
   // Adds the evaluations one round's `neighbours` (per climber) will cost to each climber's count.
   void CountClimberEvaluations(const std::vector<std::vector<Genome>>& neighbours);
+  // Adds a move to each climber that is better now than `before` this round.
+  void CountClimberMoves(const std::vector<Individual>& before);
+  // Each climber's account for summary.json (run_outputs/climber_summary.h).
+  std::vector<ClimberSummary> ClimberAccounts() const;
   void AddRow(int generation, const std::vector<Individual>& individuals, double seconds);
   void Report(const std::string& phase, int generation, const std::vector<Individual>& individuals);
   void SaveCheckpoint();

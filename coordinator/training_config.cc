@@ -8,6 +8,8 @@
 #include "dds/sample_limits.h"
 #include "optimizer/optimizer.h"
 #include "scenarios/scenario_config.h"
+#include "scenarios/shot_blocks.h"
+#include "shot_slicing.h"
 #include "util/hash.h"
 #include "util/input_error.h"
 #include "util/text_file.h"
@@ -133,8 +135,33 @@ TrainingPlan LoadTrainingPlan(const std::string& path, const std::string& preset
   if (dds::TaskBatchBytes(1, static_cast<std::size_t>(d.genome_length())) > dds::kMaxSampleBytes)
     throw InputError(path + ": network: a genome of " + std::to_string(d.genome_length()) +
                      " genes does not fit in one task sample (" + std::to_string(dds::kMaxSampleBytes) + " bytes)");
+  CheckShotSlices(config.dispatch(), d.scenario(), path);
   plan.config_hash = Hex64(Fnv1a64(config.SerializeAsString() + d.SerializeAsString()));
   return plan;
+}
+
+int ShotSlices(const pb::DispatchSettings& d) {
+  if (d.has_shot_slices_auto() && d.shot_slices_auto()) return 0;
+  return d.has_shot_slices() ? d.shot_slices() : 1;
+}
+
+void SetShotSlices(const std::string& text, const std::string& where, pb::DispatchSettings& d) {
+  if (text == "auto") {
+    d.set_shot_slices_auto(true);
+    return;
+  }
+  const bool digits = !text.empty() && text.size() <= 3 && text.find_first_not_of("0123456789") == std::string::npos;
+  if (!digits) throw InputError(where + ": '" + text + "' is neither auto nor a number of slices (1..256)");
+  d.set_shot_slices(std::stoi(text));
+}
+
+void CheckShotSlices(const pb::DispatchSettings& d, const pb::Scenario& scenario, const std::string& where) {
+  const int k = ShotSlices(d);
+  Require(k >= 0 && k <= SlicingEvaluator::kMaxSlices && !(d.has_shot_slices() && k == 0), where,
+          "dispatch.shot_slices", "must be 1..256 (or shot_slices_auto: true)");
+  if (k != 1 && !HasIndependentRuns(scenario))
+    throw InputError(where + ": dispatch.shot_slices" + std::string(k == 0 ? "_auto" : "") + ": " +
+                     WhyNotSliceable(scenario) + "; only target pursuit's runs are independent");
 }
 
 }  // namespace cgnp

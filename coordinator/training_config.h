@@ -29,6 +29,18 @@ TrainingPlan LoadTrainingPlan(const std::string& path, const std::string& preset
                               std::optional<std::uint64_t> seed,
                               const std::optional<std::string>& optimizer = std::nullopt);
 
+// Shot slices (dispatch.shot_slices, shot_slicing.h): the K the plan's dispatch asks for, 1
+// when unset, 0 for auto.
+int ShotSlices(const pb::DispatchSettings& dispatch);
+// Sets dispatch's shot slicing from `text` ("auto" or K, as train --shot-slices takes it);
+// throws InputError naming `where` for anything else.
+void SetShotSlices(const std::string& text, const std::string& where, pb::DispatchSettings& dispatch);
+// Refuses (InputError naming `where` and the setting) a K outside 1..256, and slices (K > 1
+// or auto) of a scenario whose runs are not independent (the keeper, rotation, goal
+// defending: scenarios/shot_blocks.h says why). LoadTrainingPlan calls it; so does train
+// after --shot-slices.
+void CheckShotSlices(const pb::DispatchSettings& dispatch, const pb::Scenario& scenario, const std::string& where);
+
 }  // namespace cgnp
 
 #endif  // CGNP_COORDINATOR_TRAINING_CONFIG_H_

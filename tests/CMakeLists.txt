@@ -56,6 +56,7 @@ add_executable(cgnp_worker_tests
   worker/scenario_config_test.cc
   worker/scenarios_test.cc
   worker/frame_log_test.cc
+  worker/shot_blocks_test.cc
 )
 target_include_directories(cgnp_worker_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
 target_link_libraries(cgnp_worker_tests PRIVATE cgnp_eval GTest::gtest_main)
@@ -95,6 +96,7 @@ add_executable(cgnp_coordinator_tests
   coordinator/run_outputs_test.cc
   coordinator/result_cache_test.cc
   coordinator/result_verifier_test.cc
+  coordinator/shot_slicing_test.cc
   coordinator/worker_registry_test.cc
   coordinator/dispatch_schedule_test.cc
   coordinator/worker_wait_test.cc

@@ -20,6 +20,7 @@ add_library(cgnp_eval STATIC
   scenarios/evaluation.cc
   scenarios/frame_log.cc
   scenarios/run_evaluator.cc
+  scenarios/shot_blocks.cc
 )
 target_include_directories(cgnp_eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cgnp_eval PUBLIC cgnp box2d::box2d)

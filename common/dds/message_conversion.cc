@@ -84,7 +84,9 @@ cgnp_GenerationStats ToIdl(const GenerationMsg& m) {
 IdlTaskBatch::IdlTaskBatch(const TaskBatchMsg& msg) : tasks_(msg.tasks.size()) {
   for (size_t i = 0; i < tasks_.size(); ++i)
     tasks_[i] = cgnp_Task{.task_id = msg.tasks[i].task_id,
-                          .genome = Borrow<dds_sequence_double>(msg.tasks[i].genome)};
+                          .genome = Borrow<dds_sequence_double>(msg.tasks[i].genome),
+                          .block_begin = msg.tasks[i].block_begin,
+                          .block_end = msg.tasks[i].block_end};
   sample_ = cgnp_TaskBatch{.worker_id = Str(msg.worker_id),
                            .run_id = Str(msg.run_id),
                            .content_hash = msg.content_hash,
@@ -101,7 +103,8 @@ IdlResultBatch::IdlResultBatch(const ResultBatchMsg& msg)
                               .fitness = r.fitness,
                               .error = Str(r.error),
                               .seconds = r.seconds,
-                              .metrics = Borrow<dds_sequence_cgnp_Metric>(metrics_[i])};
+                              .metrics = Borrow<dds_sequence_cgnp_Metric>(metrics_[i]),
+                              .block_records = Borrow<dds_sequence_double>(r.block_records)};
   }
   sample_ = cgnp_ResultBatch{.run_id = Str(msg.run_id),
                              .worker_id = Str(msg.worker_id),
@@ -126,7 +129,7 @@ TaskBatchMsg FromIdl(const cgnp_TaskBatch& s, const dds_sample_info_t& info) {
   TaskBatchMsg m{Text(s.worker_id), Text(s.run_id), s.content_hash, {}, info.publication_handle};
   for (uint32_t i = 0; i < s.tasks._length; ++i) {
     const cgnp_Task& t = s.tasks._buffer[i];
-    m.tasks.push_back(TaskMsg{t.task_id, Vector(t.genome._buffer, t.genome._length)});
+    m.tasks.push_back(TaskMsg{t.task_id, Vector(t.genome._buffer, t.genome._length), t.block_begin, t.block_end});
   }
   return m;
 }
@@ -135,7 +138,8 @@ ResultBatchMsg FromIdl(const cgnp_ResultBatch& s, const dds_sample_info_t& info)
   ResultBatchMsg m{Text(s.run_id), Text(s.worker_id), {}, info.publication_handle};
   for (uint32_t i = 0; i < s.results._length; ++i) {
     const cgnp_Result& r = s.results._buffer[i];
-    ResultMsg result{r.task_id, r.ok, r.fitness, Text(r.error), r.seconds, {}};
+    ResultMsg result{r.task_id, r.ok, r.fitness, Text(r.error), r.seconds, {},
+                     Vector(r.block_records._buffer, r.block_records._length)};
     for (uint32_t k = 0; k < r.metrics._length; ++k)
       result.metrics.emplace_back(Text(r.metrics._buffer[k].name), r.metrics._buffer[k].value);
     m.results.push_back(std::move(result));

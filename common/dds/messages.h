@@ -33,6 +33,7 @@ struct RunDefinitionMsg {
 struct TaskMsg {
   std::uint64_t task_id = 0;
   std::vector<double> genome = {};
+  std::int32_t block_begin = 0, block_end = 0;   // a shot slice; block_end 0: the whole evaluation
 
   bool operator==(const TaskMsg&) const = default;
 };
@@ -54,6 +55,7 @@ struct ResultMsg {
   std::string error = {};
   double seconds = 0;
   std::vector<std::pair<std::string, double>> metrics = {};
+  std::vector<double> block_records = {};   // a shot slice's answer
 
   bool operator==(const ResultMsg&) const = default;
 };

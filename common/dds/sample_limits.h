@@ -24,7 +24,7 @@ inline constexpr std::size_t kMaxHeldGenomeBytes = std::size_t{64} << 20;
 // What a task batch costs on the wire beyond its genomes' doubles: the header and strings
 // (worker and run ids are short; a generous bound) and each task's id and sequence length.
 inline constexpr std::size_t kBatchOverheadBytes = 4096;
-inline constexpr std::size_t kTaskOverheadBytes = 16;
+inline constexpr std::size_t kTaskOverheadBytes = 24;   // id, genome length, shot block
 
 // The serialised size of a batch of `tasks` genomes of `genes` doubles, at most.
 constexpr std::size_t TaskBatchBytes(std::size_t tasks, std::size_t genes) {

@@ -3,6 +3,7 @@
 
 #include <map>
 #include <string>
+#include <vector>
 
 namespace cgnp {
 
@@ -18,6 +19,12 @@ struct TaskResult {
   std::map<std::string, double> metrics;
   double seconds = 0;   // wall time taken: for deadlines only, never part of a result
   std::string worker;   // who computed it, as the coordinator saw it ("" in-process)
+  // The answer to a task of a shot block (task/shot_block.h): its runs' records, in run
+  // order (fitness and metrics unset until the coordinator reduces every block).
+  std::vector<double> block_records;
+  // A result reduced from blocks: every block's worker, distinct, in block order (`worker`
+  // is the first); empty for a result computed whole.
+  std::vector<std::string> block_workers;
 };
 
 }  // namespace cgnp

@@ -62,6 +62,30 @@ std::string EvaluationShares(const RunSummary& s) {
   return out + ")";
 }
 
+// "### Hill climbers": each climber's account (summary.json's hc_climbers) and the share of
+// hill climbing's evaluations that went to climbers that never improved; "" for a summary
+// without them.
+std::string ClimbersSection(const RunSummary& s) {
+  if (s.climbers.empty()) return "";
+  Table table({"climber (start rank)", "start fitness", "end fitness", "end rank", "evaluations", "rounds moved",
+               "improved"},
+              {true, true, true, true, true, true, false});
+  int improved = 0;
+  for (const ClimberSummary& c : s.climbers) {
+    table.Row({std::to_string(c.start_rank), Significant(c.start_fitness), Significant(c.end_fitness),
+               std::to_string(c.end_rank), std::to_string(c.evaluations), std::to_string(c.rounds_moved),
+               c.improved() ? "yes" : "no"});
+    improved += c.improved();
+  }
+  const std::uint64_t wasted = EvaluationsOnClimbersThatNeverImproved(s.climbers);
+  std::string md = "### Hill climbers\n\n" + table.Text() + "\n";
+  md += std::to_string(improved) + " of " + std::to_string(s.climbers.size()) + " climbers improved; " +
+        std::to_string(wasted) + " of hill climbing's " + std::to_string(s.hc_evaluations) + " evaluations";
+  if (s.hc_evaluations > 0) md += " (" + Percent(static_cast<double>(wasted) / s.hc_evaluations, 1) + ")";
+  md += " went to climbers that never improved.\n\n";
+  return md;
+}
+
 // The name of a scenario kind in messages ("no" for none).
 std::string KindName(pb::Scenario::KindCase kind) {
   const ScenarioType* type = FindScenarioType(kind);
@@ -423,6 +447,7 @@ std::string Report(const StageRun& run, const nlohmann::json& heldout, const std
                           : "no: stopped after " + Counted(run.hc_rounds(), "round") + " (max_rounds)",
                 ""});
   md += training.Text() + "\n";
+  md += ClimbersSection(s);
   if (!s.best_metrics.empty()) {
     md += "The best individual in training:";
     bool first = true;

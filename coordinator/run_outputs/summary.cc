@@ -22,6 +22,7 @@ json Encode(const RunSummary& s) {
       {"evaluations", s.evaluations},
       {"evaluations_by_phase", {{"ga", s.ga_evaluations}, {"hill_climbing", s.hc_evaluations}}},
       {"hc_evaluations_by_climber", s.climber_evaluations},
+      {"hc_climbers", ClimbersToJson(s.climbers)},
       {"wall_seconds", s.wall_seconds},
       {"workers_seen", s.workers_seen},
       {"dispatch", s.dispatch},
@@ -104,6 +105,8 @@ RunSummary ParseSummary(const std::string& text, const std::string& where) {
     Take(*phases, "hill_climbing", s.hc_evaluations, where + ": evaluations_by_phase");
   }
   Take(j, "hc_evaluations_by_climber", s.climber_evaluations, where);
+  if (const auto climbers = j.find("hc_climbers"); climbers != j.end() && !climbers->is_null())
+    s.climbers = ClimbersFromJson(*climbers, where);
   Take(j, "wall_seconds", s.wall_seconds, where);
   Take(j, "workers_seen", s.workers_seen, where);
   Take(j, "dispatch", s.dispatch, where);

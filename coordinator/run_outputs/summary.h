@@ -9,6 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "run_outputs/climber_summary.h"
+
 namespace cgnp {
 
 // summary.json in a run folder: what a training run was and how it ended. One JSON object;
@@ -51,6 +53,9 @@ struct RunSummary {
   // Zero and empty in summaries written before they were kept.
   std::uint64_t ga_evaluations = 0, hc_evaluations = 0;
   std::vector<std::uint64_t> climber_evaluations;
+  // Each climber's account (climber_summary.h), in the same order ("hc_climbers"); empty in
+  // summaries written before it was kept.
+  std::vector<ClimberSummary> climbers;
   // What measures time or the machine: the only fields two runs of one config may differ in.
   double wall_seconds = 0;              // training time, summed over the runs a resume continues
   int workers_seen = 0;

@@ -25,7 +25,7 @@ TEST(MessageConversionTest, RunDefinitionRoundTrips) {
 }
 
 TEST(MessageConversionTest, TaskBatchRoundTripsWithEveryGenomeBitForBit) {
-  TaskBatchMsg m{"worker:1", "run-1", 99, {{1, {0.1, -0.0, 1e308}}, {2, {}}, {3, {5e-324}}}, 42};
+  TaskBatchMsg m{"worker:1", "run-1", 99, {{1, {0.1, -0.0, 1e308}}, {2, {}}, {3, {5e-324}, 4, 9}}, 42};   // 3: a shot slice
   const IdlTaskBatch idl(m);
   const TaskBatchMsg back = FromIdl(idl.sample(), Info());
   EXPECT_EQ(back, m);
@@ -34,7 +34,9 @@ TEST(MessageConversionTest, TaskBatchRoundTripsWithEveryGenomeBitForBit) {
 
 TEST(MessageConversionTest, ResultBatchRoundTripsAndTakesItsWriterFromTheSampleInfo) {
   ResultBatchMsg m{"run-1", "worker:1",
-                   {{1, true, 0.25, "", 0.5, {{"saves", 3}, {"goals", 1}}}, {2, false, 0, "bad genome", 0.01, {}}},
+                   {{1, true, 0.25, "", 0.5, {{"saves", 3}, {"goals", 1}}},
+                    {2, false, 0, "bad genome", 0.01, {}},
+                    {3, true, 0, "", 0.1, {}, {0.5, -0.0, 5e-324}}},   // a shot slice's records
                    77};
   const IdlResultBatch idl(m);
   const ResultBatchMsg back = FromIdl(idl.sample(), Info(true, DDS_IST_ALIVE, 77));

@@ -256,7 +256,8 @@ TEST_F(StageReportTest, ReportMdStandsBesideTheThesis) {
   const std::string md = ReadAll(File("report.md"));
   for (const char* text : {"# Goal Defending", "Figure 7.16", "Figure 7.14", "99.1%", "](fitness.png)",
                            "](episode.png)", "heldout.json", "population 6 \u00d7 1 generations", "preset `tiny`",
-                           "GA best", "local maximum", "```protobuf", "| final: trained (best.textproto) |"})
+                           "GA best", "local maximum", "```protobuf", "| final: trained (best.textproto) |",
+                           "### Hill climbers", "| climber (start rank) |", "went to climbers that never improved"})
     EXPECT_NE(md.find(text), std::string::npos) << text;
   EXPECT_NE(md.find(DotOnPath() ? "](network.svg)" : "network.dot"), std::string::npos);
   // Defending's GA is seeded with its template: the training table gives its fitness.

@@ -94,12 +94,15 @@ TEST_F(ResultAdmissionTest, TheFirstResultWinsLaterCopiesAreDuplicates) {
 TEST_F(ResultAdmissionTest, MalformedUnknownAndUnsolicitedResultsAreDroppedAndCounted) {
   EXPECT_EQ(Admit(Ok(11, std::nan("")), "a"), Verdict::kMalformed);
   EXPECT_EQ(Admit(Ok(11, INFINITY), "a"), Verdict::kMalformed);
+  dds::ResultMsg slice = Ok(11, 0);
+  slice.block_records = {0.5, std::nan("")};
+  EXPECT_EQ(Admit(slice, "a"), Verdict::kMalformed) << "a shot slice's record that is not finite";
   EXPECT_FALSE(schedule_.state(0).done) << "as if never received";
   EXPECT_EQ(Admit(Ok(99, 1), "a"), Verdict::kUnknownTask);
   EXPECT_EQ(Admit(Ok(12, 1), "b"), Verdict::kUnsolicited) << "12 was never sent to b";
   EXPECT_FALSE(schedule_.state(1).done);
   const nlohmann::json counters = Counters();
-  EXPECT_EQ(counters["malformed_results"], 2);
+  EXPECT_EQ(counters["malformed_results"], 3);
   EXPECT_EQ(counters["unknown_task_results"], 1);
   EXPECT_EQ(counters["unsolicited_results"], 1);
   EXPECT_EQ(counters["failed_results"], 0);

@@ -88,6 +88,7 @@ TEST(SummaryTest, ADoneAndAFailedSummaryReadBackAsWritten) {
   done.ga_evaluations = 1234567890000ull;
   done.hc_evaluations = 123;
   done.climber_evaluations = {100, 20, 3};
+  done.climbers = SummariseClimbers({0.5, 0.4, 0.3}, {0.5, 0.7, 1.0 / 3}, {100, 20, 3}, {0, 2, 1});
   done.wall_seconds = 1.5;
   done.workers_seen = 4;
   done.dispatch = {{"replays", 1}};
@@ -107,6 +108,9 @@ TEST(SummaryTest, ADoneAndAFailedSummaryReadBackAsWritten) {
   EXPECT_EQ(back.ga_evaluations, done.ga_evaluations);
   EXPECT_EQ(back.hc_evaluations, done.hc_evaluations);
   EXPECT_EQ(back.climber_evaluations, done.climber_evaluations);
+  ASSERT_EQ(back.climbers.size(), 3u);
+  EXPECT_EQ(back.climbers[2].end_fitness, 1.0 / 3);
+  EXPECT_EQ(ClimbersToJson(back.climbers), ClimbersToJson(done.climbers));
   EXPECT_EQ(back.dispatch, done.dispatch);
   EXPECT_TRUE(back.done());
 
@@ -120,6 +124,25 @@ TEST(SummaryTest, ADoneAndAFailedSummaryReadBackAsWritten) {
   EXPECT_EQ(failed_back.message, "why");
   EXPECT_EQ(failed_back.generation, 3);
   EXPECT_FALSE(failed_back.done());
+}
+
+// Ranks, improvement and the evaluations on climbers that never improved (issue 15).
+TEST(ClimberSummaryTest, AccountsRankClimbersAndCountWhatTheNonImproversCost) {
+  const std::vector<ClimberSummary> c =
+      SummariseClimbers({0.9, 0.8, 0.7, 0.6}, {0.9, 0.95, 0.7, 0.9}, {40, 30, 20, 10}, {0, 3, 0, 1});
+  ASSERT_EQ(c.size(), 4u);
+  EXPECT_EQ(c[0].start_rank, 1);
+  EXPECT_EQ(c[3].start_rank, 4);
+  EXPECT_EQ(c[1].end_rank, 1);
+  EXPECT_EQ(c[0].end_rank, 2) << "tied with climber 4 at 0.9, chosen earlier";
+  EXPECT_EQ(c[3].end_rank, 3);
+  EXPECT_EQ(c[2].end_rank, 4);
+  EXPECT_FALSE(c[0].improved());
+  EXPECT_TRUE(c[1].improved());
+  EXPECT_EQ(EvaluationsOnClimbersThatNeverImproved(c), 40u + 20u);
+  EXPECT_TRUE(SummariseClimbers({0.9}, {0.9}, {1}, {}).empty()) << "moves not kept: no accounts";
+  EXPECT_THROW(ClimbersFromJson(nlohmann::json::array({{{"start_rank", "x"}}}), "here"), InputError);
+  EXPECT_THROW(ClimbersFromJson(nlohmann::json::object(), "here"), InputError);
 }
 
 TEST(SummaryTest, AnOldSummaryReadsWithoutTheNewFieldsAndANewerOneIsRefused) {

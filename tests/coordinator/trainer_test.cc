@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -112,7 +113,7 @@ class TrainerTest : public ::testing::Test {
     EXPECT_EQ(o.best, expected.best);
     EXPECT_EQ(o.generations, expected.generations);
     for (const char* key : {"best_fitness", "ga_best_fitness", "hc_best_fitness", "evaluations", "hc_rounds", "best_metrics",
-                            "evaluations_by_phase", "hc_evaluations_by_climber"})
+                            "evaluations_by_phase", "hc_evaluations_by_climber", "hc_climbers"})
       EXPECT_EQ(o.summary[key], expected.summary[key]) << key;
   }
   // Writes the config again with `ga { ... optimizer: name }`.
@@ -220,6 +221,35 @@ TEST_F(TrainerTest, TheSummaryCountsEvaluationsPerPhaseAndPerClimber) {
   }
   EXPECT_EQ(sum, hc);
   EXPECT_GT(hc, 0u);
+}
+
+// Each climber's account agrees with the run: it started as the c-th best distinct genome of
+// the final GA population (the best at generation 4's row maximum), its evaluations are
+// hc_evaluations_by_climber's, it improved exactly when it moved, and the best at the end is
+// the hill-climbing best.
+TEST_F(TrainerTest, EachClimbersAccountMatchesTheRun) {
+  const nlohmann::json& s = clean_.summary;
+  const nlohmann::json& climbers = s["hc_climbers"];
+  ASSERT_EQ(climbers.size(), 2u);
+  const std::vector<GenerationRow> rows = ReadGenerations(In(dir_, "clean") + "/generations.csv");
+  EXPECT_EQ(climbers[0]["start_fitness"].get<double>(), rows[4].max);
+  EXPECT_GE(climbers[0]["start_fitness"].get<double>(), climbers[1]["start_fitness"].get<double>());
+  std::vector<int> end_ranks;
+  for (size_t c = 0; c < climbers.size(); ++c) {
+    const nlohmann::json& a = climbers[c];
+    EXPECT_EQ(a["start_rank"], c + 1);
+    EXPECT_EQ(a["evaluations"], s["hc_evaluations_by_climber"][c]);
+    EXPECT_GE(a["end_fitness"].get<double>(), a["start_fitness"].get<double>());
+    EXPECT_LE(a["rounds_moved"].get<int>(), s["hc_rounds"].get<int>());
+    EXPECT_EQ(a["improved"].get<bool>(), a["rounds_moved"].get<int>() > 0) << c;
+    EXPECT_EQ(a["improved"].get<bool>(), a["end_fitness"].get<double>() > a["start_fitness"].get<double>()) << c;
+    if (a["end_rank"] == 1) {
+      EXPECT_EQ(a["end_fitness"].get<double>(), s["hc_best_fitness"].get<double>());
+    }
+    end_ranks.push_back(a["end_rank"]);
+  }
+  std::sort(end_ranks.begin(), end_ranks.end());
+  EXPECT_EQ(end_ranks, (std::vector<int>{1, 2}));
 }
 
 TEST_F(TrainerTest, TheBestOfGenerationZeroAndOfTheGaAreWrittenBesideBest) {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "command_runner.h"
+#include "util/input_error.h"
 
 namespace cgnp {
 namespace {
@@ -44,6 +45,51 @@ TEST(TrainingConfigTest, GivingTheDefaultsOutrightHashesAsLeavingThemUnset) {
   TempDir a, b;
   EXPECT_EQ(PlanWithGa(a, "generations: 40 p_crossover: 0.6 p_mutation: 0.08").config_hash,
             PlanWithGa(b, "").config_hash);
+}
+
+// The message of the InputError loading `config` throws, or "" when it loads.
+std::string RefusalOf(const std::string& config) {
+  try {
+    LoadTrainingPlan(config, "", std::nullopt);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// dispatch.shot_slices (shot_slicing.h): K or auto for target pursuit; the keeper, rotation
+// and goal defending refuse it naming the file, the setting and why.
+TEST(TrainingConfigTest, ShotSlicesAreForScenariosWithIndependentRunsOnly) {
+  TempDir dir;
+  // A config of scenario `stage` (its file in configs/scenarios/) with `dispatch { ... }`.
+  auto config = [&](const std::string& stage, const std::string& dispatch) {
+    const std::string network = stage == "pursuit" ? "target_pursuit" : "goal_defending";
+    const std::string scenario = stage == "pursuit" ? "target_pursuit" : stage == "keeper" ? "goal_keeper"
+                                 : stage == "rotation" ? "target_rotation" : "goal_defending";
+    return dir.File(stage + ".textproto", "network: \"" + Source("configs/networks/" + network + ".textproto") +
+                                             "\"\nscenario: \"" + Source("configs/scenarios/" + scenario + ".textproto") +
+                                             "\"\nga { population: 4 }\ndispatch { " + dispatch + " }\n");
+  };
+  EXPECT_EQ(ShotSlices(LoadTrainingPlan(config("pursuit", "shot_slices: 7"), "", std::nullopt).config.dispatch()), 7);
+  EXPECT_EQ(ShotSlices(LoadTrainingPlan(config("pursuit", "shot_slices_auto: true"), "", std::nullopt).config.dispatch()), 0);
+  EXPECT_EQ(ShotSlices(LoadTrainingPlan(config("pursuit", "batch_size: 16"), "", std::nullopt).config.dispatch()), 1);
+  EXPECT_NE(RefusalOf(config("pursuit", "shot_slices: 0")).find("dispatch.shot_slices: must be 1..256"), std::string::npos)
+      << RefusalOf(config("pursuit", "shot_slices: 0"));
+  EXPECT_NE(RefusalOf(config("pursuit", "shot_slices: 257")).find("dispatch.shot_slices"), std::string::npos);
+  for (const char* stage : {"keeper", "rotation", "defending"}) {
+    const std::string message = RefusalOf(config(stage, "shot_slices: 2"));
+    EXPECT_NE(message.find(std::string(stage) + ".textproto: dispatch.shot_slices: "), std::string::npos) << message;
+    EXPECT_NE(message.find("cannot be evaluated in slices"), std::string::npos) << message;
+    EXPECT_NE(RefusalOf(config(stage, "shot_slices_auto: true")).find("dispatch.shot_slices_auto"), std::string::npos);
+    EXPECT_EQ(RefusalOf(config(stage, "shot_slices: 1")), "") << "one slice is the evaluation whole";
+  }
+  pb::DispatchSettings d;
+  SetShotSlices("auto", "--shot-slices", d);
+  EXPECT_EQ(ShotSlices(d), 0);
+  SetShotSlices("12", "--shot-slices", d);
+  EXPECT_EQ(ShotSlices(d), 12);
+  EXPECT_THROW(SetShotSlices("two", "--shot-slices", d), InputError);
+  EXPECT_THROW(SetShotSlices("-3", "--shot-slices", d), InputError);
 }
 
 }  // namespace

@@ -314,6 +314,35 @@ TEST_F(DistributedTrainingTest, ALyingWorkerIsCaughtAndTheRunEndsAsIfItHadNeverB
   EXPECT_FALSE(FileContains(log, "worker honest1 quarantined") || FileContains(log, "worker honest2 quarantined"));
 }
 
+// Shot slices (coordinator/shot_slicing.h): a small pursuit run (12 runs per evaluation,
+// jittered starts) cut into 5 slices per evaluation on three worker processes, one of them
+// lying about its slices' records, with half the slices verified: the outputs equal the
+// unsliced in-process run's, and the liar is quarantined.
+TEST_F(DistributedTrainingTest, ASlicedRunEqualsTheUnslicedOneAndItsLiarIsCaught) {
+  const std::string config = dir_ / "pursuit.textproto";
+  std::ofstream(config) << "name: \"sliced\"\n"
+                        << "network: \"" << SourcePath("configs/networks/target_pursuit.textproto") << "\"\n"
+                        << "scenario: \"" << SourcePath("configs/scenarios/target_pursuit.textproto") << "\"\n"
+                        << "seed: 3 evaluation_seed: 7\n"
+                        << "ga { population: 6 generations: 2 }\n"
+                        << "hill_climbing { max_rounds: 1 }\n"
+                        << "dispatch { reassign_bound_s: 1 no_worker_timeout_s: 60 }\n"
+                        << "scenario_overrides { target_pursuit { columns: 3 rows: 2 headings: 2 ball_positions: 1 "
+                           "time_limit_s: 2 } }\n";
+  Process honest1(WorkerCommand(Domain(), {"--worker-id", "honest1"}), dir_ / "honest1.log");
+  Process honest2(WorkerCommand(Domain(), {"--worker-id", "honest2"}), dir_ / "honest2.log");
+  Process liar(WorkerCommand(Domain(), {"--worker-id", "liar", "--test-wrong-fitness"}), dir_ / "liar.log");
+  const std::string out = dir_ / "dds", log = dir_ / "coordinator.log";
+  Process coordinator(TrainCommand(config, out, Domain(), {"--shot-slices", "5", "--verify-fraction", "0.5"}), log);
+  ASSERT_EQ(coordinator.Wait(seconds(120)), 0) << ReadText(log);
+  ExpectSameOutputs(ReadOutputs(out), InProcess(config, dir_, "sliced"));
+  const nlohmann::json dispatch = Summary(out)["dispatch"];
+  EXPECT_EQ(dispatch["shot_slices"].get<std::uint64_t>(), 5 * dispatch["sliced_tasks"].get<std::uint64_t>());
+  EXPECT_GT(dispatch["sliced_tasks"], 0);
+  EXPECT_EQ(dispatch["quarantined_workers"], 1);
+  EXPECT_TRUE(FileContains(log, "worker liar quarantined"));
+}
+
 TEST_F(DistributedTrainingTest, AVerifyFractionOutsideZeroToOneIsRefused) {
   Process coordinator(TrainCommand(WriteConfig(dir_, "bad"), dir_ / "out", Domain(), {"--verify-fraction", "1.5"}),
                       dir_ / "coordinator.log");

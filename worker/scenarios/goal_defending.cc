@@ -112,6 +112,8 @@ ScenarioType MakeType() {
   type.kind_case = pb::Scenario::kGoalDefending;
   type.name = "goal_defending";
   type.run = &RunGoalDefending;
+  type.not_sliced =
+      "its shots share one world, and its objective sums per-step quantities over every shot into running totals";
   type.resolve = &Resolve;
   type.size = [](const pb::Scenario& s) { return ScenarioSize{shot_metric::kShots, s.goal_defending().shots()}; };
   type.set_shots = [](pb::Scenario& s, int shots) { s.mutable_goal_defending()->set_shots(shots); };

@@ -181,6 +181,7 @@ ScenarioType MakeType() {
   type.kind_case = pb::Scenario::kGoalKeeper;
   type.name = "goal_keeper";
   type.run = &RunGoalKeeper;
+  type.not_sliced = "the keeper is never reset between shots";
   type.resolve = &Resolve;
   type.size = [](const pb::Scenario& s) { return ScenarioSize{shot_metric::kShots, s.goal_keeper().shots()}; };
   type.set_shots = [](pb::Scenario& s, int shots) { s.mutable_goal_keeper()->set_shots(shots); };

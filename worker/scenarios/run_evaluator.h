@@ -2,11 +2,13 @@
 #define CGNP_WORKER_SCENARIOS_RUN_EVALUATOR_H_
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "cgnp/genome.h"
 #include "cgnp/network.h"
 #include "proto/training.pb.h"
+#include "task/shot_block.h"
 #include "task/task_result.h"
 
 namespace cgnp {
@@ -19,7 +21,9 @@ class RunEvaluator {
   // Throws InputError when the definition's network or scenario does not build.
   explicit RunEvaluator(const pb::RunDefinition& definition);
 
-  TaskResult Evaluate(const Genome& genome) const;
+  // The whole evaluation; with a block, the records of that block's runs alone
+  // (scenarios/shot_blocks.h: an error result for a scenario that cannot be sliced).
+  TaskResult Evaluate(const Genome& genome, const std::optional<ShotBlock>& block = std::nullopt) const;
 
   int genome_length() const { return genome_length_; }
   const Network& network_template() const { return *template_; }

@@ -10,6 +10,7 @@
 #include "proto/scenario.pb.h"
 #include "scenarios/evaluation.h"
 #include "scenarios/resolver.h"
+#include "task/shot_block.h"
 
 namespace cgnp {
 
@@ -74,6 +75,14 @@ struct ScenarioType {
   // columns after the controller's name.
   std::vector<std::string> heldout_metrics;
   std::vector<ReportColumn> heldout_columns;
+  // Shot slices (shot_blocks.h), for a scenario whose runs are independent: the records of
+  // the runs of a block, and the evaluation from every run's records in run order; `run` is
+  // reduce_blocks(run_block(every run)). Null for a scenario whose runs share state, with
+  // `not_sliced` saying what they share.
+  std::function<std::vector<double>(const Network*, const pb::Scenario&, std::uint64_t seed, const ShotBlock&)>
+      run_block;
+  std::function<Evaluation(const pb::Scenario&, const std::vector<double>& records)> reduce_blocks;
+  std::string not_sliced;
   // The rate a stage on this scenario is judged by in reports ("save_rate"); empty: its
   // fitness.
   std::string main_rate;

@@ -90,32 +90,62 @@ RobotTrack PursueOnce(Network& network, const PursuitStart& run, const sim::Plat
   return t;
 }
 
-Evaluation RunTargetPursuit(const Network* network, const pb::Scenario& scenario, std::uint64_t seed,
-                            EpisodeRecorder* recorder) {
+// Runs per test: one per start and heading.
+int RunsPerTest(const pb::TargetPursuit& p) { return p.columns() * p.rows() * p.headings(); }
+
+// What a run leaves for the score (shot_blocks.h): Eq. 7.1's four terms, then the step of
+// the first touch (-1: none). Every run is played in a world of its own with the network
+// reset, so a run's record depends on nothing but the run.
+constexpr size_t kRecordWidth = 5;
+
+// The records of runs [block.begin, block.end) (all tests' runs numbered in play order).
+std::vector<double> PursuitRecords(const Network* network, const pb::Scenario& scenario, std::uint64_t seed,
+                                   const ShotBlock& block, EpisodeRecorder* recorder) {
   if (!network) throw InputError("target pursuit needs a network");
   const pb::TargetPursuit& p = scenario.target_pursuit();
+  const int per_test = RunsPerTest(p);
+  if (block.begin < 0 || block.end > per_test * p.ball_positions() || block.begin >= block.end)
+    throw InputError("target pursuit: runs " + std::to_string(block.begin) + ".." + std::to_string(block.end) +
+                     " are not a block of its " + std::to_string(per_test * p.ball_positions()) + " runs");
   const sim::PlatformSettings platform = PlatformOf(scenario);
   const long limit = std::lround(p.time_limit_s() / sim::kStepSeconds);
   // The largest turn the robot can make in one step, in degrees: both wheels at full speed.
   const double max_turn = 2 * platform.top_speed_mm_s / platform.wheel_track_mm * sim::kStepSeconds * 180 / M_PI;
+  std::vector<double> records;
+  records.reserve(kRecordWidth * block.size());
+  Network copy(*network);   // one copy, reset for every run
+  for (int test = block.begin / per_test; test * per_test < block.end; ++test) {
+    const std::vector<PursuitStart> runs = PursuitStarts(p, test, seed);
+    for (int i = std::max(0, block.begin - test * per_test); i < per_test && test * per_test + i < block.end; ++i) {
+      const RobotTrack t = PursueOnce(copy, runs[i], platform, limit, recorder);
+      const long steps = std::max(1L, t.steps);
+      records.insert(records.end(), {static_cast<double>(t.contact_step < 0 ? limit : t.contact_step) / limit,
+                                     t.last_angle / 180.0, t.angle_sum / steps / 180.0,
+                                     std::min(1.0, t.delta_sum / steps / max_turn),
+                                     static_cast<double>(t.contact_step)});
+    }
+  }
+  return records;
+}
+
+Evaluation ReducePursuit(const pb::Scenario& scenario, const std::vector<double>& records) {
+  const pb::TargetPursuit& p = scenario.target_pursuit();
+  const size_t runs = static_cast<size_t>(RunsPerTest(p)) * p.ball_positions();
+  if (records.size() != kRecordWidth * runs)
+    throw InputError("target pursuit: " + std::to_string(records.size()) + " record values for " +
+                     std::to_string(runs) + " runs of " + std::to_string(kRecordWidth));
   std::vector<PursuitRobot> scored;
   int reached = 0;
   double reach_time_sum = 0;
-  Network copy(*network);   // one copy, reset for every run
-  for (int test = 0; test < p.ball_positions(); ++test)
-    for (const PursuitStart& run : PursuitStarts(p, test, seed)) {
-      const RobotTrack t = PursueOnce(copy, run, platform, limit, recorder);
-      const long steps = std::max(1L, t.steps);
-      scored.push_back(PursuitRobot{
-          static_cast<double>(t.contact_step < 0 ? limit : t.contact_step) / limit,
-          t.last_angle / 180.0,
-          t.angle_sum / steps / 180.0,
-          std::min(1.0, t.delta_sum / steps / max_turn)});
-      if (t.contact_step >= 0) {
-        ++reached;
-        reach_time_sum += t.contact_step * sim::kStepSeconds;
-      }
+  for (size_t r = 0; r < runs; ++r) {
+    const double* v = &records[kRecordWidth * r];
+    scored.push_back(PursuitRobot{v[0], v[1], v[2], v[3]});
+    const long contact_step = std::lround(v[4]);
+    if (contact_step >= 0) {
+      ++reached;
+      reach_time_sum += contact_step * sim::kStepSeconds;
     }
+  }
   const PursuitScore score = ScorePursuit(scored);
   Evaluation e;
   e.fitness = score.fitness;
@@ -132,6 +162,13 @@ Evaluation RunTargetPursuit(const Network* network, const pb::Scenario& scenario
   return e;
 }
 
+Evaluation RunTargetPursuit(const Network* network, const pb::Scenario& scenario, std::uint64_t seed,
+                            EpisodeRecorder* recorder) {
+  const pb::TargetPursuit& p = scenario.target_pursuit();
+  const ShotBlock every_run{0, RunsPerTest(p) * p.ball_positions()};
+  return ReducePursuit(scenario, PursuitRecords(network, scenario, seed, every_run, recorder));
+}
+
 void Resolve(pb::Scenario& s, const Resolver& r) {
   using T = pb::TargetPursuit;
   T& t = *s.mutable_target_pursuit();
@@ -143,9 +180,6 @@ void Resolve(pb::Scenario& s, const Resolver& r) {
   r.Resolve(t, &T::has_jitter_mm, &T::jitter_mm, &T::set_jitter_mm, "target_pursuit.jitter_mm", 60.0, 0.0, 150.0);
   r.Resolve(t, &T::has_jitter_deg, &T::jitter_deg, &T::set_jitter_deg, "target_pursuit.jitter_deg", 20.0, 0.0, 45.0);
 }
-
-// Runs per test: one per start and heading.
-int RunsPerTest(const pb::TargetPursuit& p) { return p.columns() * p.rows() * p.headings(); }
 
 std::string Describe(const pb::Scenario& s) {
   const pb::TargetPursuit& p = s.target_pursuit();
@@ -176,6 +210,10 @@ ScenarioType MakeType() {
   type.kind_case = pb::Scenario::kTargetPursuit;
   type.name = "target_pursuit";
   type.run = &RunTargetPursuit;
+  type.run_block = [](const Network* network, const pb::Scenario& s, std::uint64_t seed, const ShotBlock& block) {
+    return PursuitRecords(network, s, seed, block, nullptr);
+  };
+  type.reduce_blocks = &ReducePursuit;
   type.resolve = &Resolve;
   type.size = [](const pb::Scenario& s) {
     return ScenarioSize{kRuns, RunsPerTest(s.target_pursuit()) * s.target_pursuit().ball_positions()};

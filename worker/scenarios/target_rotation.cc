@@ -107,6 +107,7 @@ ScenarioType MakeType() {
   type.kind_case = pb::Scenario::kTargetRotation;
   type.name = "target_rotation";
   type.run = &RunTargetRotation;
+  type.not_sliced = "every robot turns in one shared world";
   type.resolve = &Resolve;
   type.size = [](const pb::Scenario& s) { return ScenarioSize{kRobots, s.target_rotation().robots()}; };
   type.describe = &Describe;

@@ -54,7 +54,10 @@ TaskResult FaultyEvaluator::Evaluate(const Task& task) const {
     actions_.hang();
   }
   TaskResult r = faults_.noop_evaluation ? Noop(task) : inner_->Evaluate(task);
-  if (faults_.wrong_fitness && r.ok) r.fitness += 1.0;
+  if (faults_.wrong_fitness && r.ok) {
+    r.fitness += 1.0;
+    for (double& v : r.block_records) v += 1.0;   // a shot slice's answer is its records
+  }
   if (faults_.fail_tasks) {   // the rest of the result stays: its time still counts
     r.ok = false;
     r.error = "--test-fail-tasks: this worker fails every task";

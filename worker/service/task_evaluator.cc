@@ -6,7 +6,7 @@ namespace cgnp {
 
 TaskResult RunTaskEvaluator::Evaluate(const Task& task) const {
   try {
-    return task.run.Evaluate(task.genome);
+    return task.run.Evaluate(task.genome, task.block);
   } catch (const std::exception& e) {
     TaskResult r;
     r.error = std::string("evaluation failed: ") + e.what();

@@ -2,6 +2,7 @@
 #define CGNP_WORKER_SERVICE_TASK_EVALUATOR_H_
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "cgnp/genome.h"
@@ -21,6 +22,7 @@ class TaskEvaluator {
     const Genome& genome;
     const RunEvaluator& run;   // the evaluator of the task's run
     std::uint64_t taken;       // its place in the order the threads took tasks: 1, 2, ...
+    std::optional<ShotBlock> block = {};   // a shot slice: its runs alone (RunEvaluator::Evaluate)
   };
 
   virtual ~TaskEvaluator() = default;

@@ -6,6 +6,7 @@
 #include <deque>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -23,6 +24,7 @@ class TaskQueue {
     std::uint64_t task_id = 0;
     Genome genome;
     std::shared_ptr<const RunEvaluator> evaluator;
+    std::optional<ShotBlock> block = {};   // a shot slice (TaskMsg's block); none: the whole evaluation
   };
 
   void Push(const std::string& run_id, Job job);

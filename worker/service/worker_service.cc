@@ -92,7 +92,7 @@ struct WorkerService::Shared {
   }
 
   dds::ResultMsg Evaluate(const std::string& run_id, const TaskQueue::Job& job, std::uint64_t taken) const {
-    TaskResult t = evaluator->Evaluate({run_id, job.task_id, job.genome, *job.evaluator, taken});
+    TaskResult t = evaluator->Evaluate({run_id, job.task_id, job.genome, *job.evaluator, taken, job.block});
     dds::ResultMsg r;
     r.task_id = job.task_id;
     r.ok = t.ok;
@@ -100,6 +100,7 @@ struct WorkerService::Shared {
     r.error = std::move(t.error);
     r.seconds = t.seconds;
     r.metrics.assign(t.metrics.begin(), t.metrics.end());
+    r.block_records = std::move(t.block_records);
     return r;
   }
 
@@ -370,7 +371,11 @@ bool WorkerService::Dispatch(const dds::TaskBatchMsg& batch, const std::string& 
   }
   {
     std::lock_guard lock(shared_->mutex);
-    for (const dds::TaskMsg& task : batch.tasks) shared_->queue.Push(batch.run_id, {task.task_id, task.genome, run.evaluator});
+    for (const dds::TaskMsg& task : batch.tasks) {
+      std::optional<ShotBlock> block;
+      if (task.block_end != 0) block = ShotBlock{task.block_begin, task.block_end};
+      shared_->queue.Push(batch.run_id, {task.task_id, task.genome, run.evaluator, block});
+    }
   }
   shared_->work.notify_all();
   return true;
