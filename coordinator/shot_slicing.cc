@@ -77,6 +77,10 @@ std::vector<TaskResult> SlicingEvaluator::EvaluateAll(const std::vector<Evaluati
     std::vector<const TaskResult*> of_task;
     for (size_t b = 0; b < split.size(); ++b) of_task.push_back(&answers[i * split.size() + b]);
     results.push_back(Reduce(scenario_, of_task));
+    // Blocks come back ok (the inner evaluator retries failures, then fails the run), so
+    // a task that does not reduce has blocks that do not fit together: no result to trust.
+    if (!results.back().ok)
+      throw RunFailure("task " + std::to_string(tasks[i].task_id) + ": " + results.back().error);
   }
   return results;
 }

@@ -17,8 +17,8 @@ namespace cgnp {
 // is bit-identical to the task evaluated whole, for every K and any worker count. Results
 // come back in task order as from any evaluator; a reduced result names every block's
 // worker (TaskResult::block_workers), so a worker quarantined later has every result it took
-// part in evaluated again (Trainer::RedoQuarantinedResults). A block that failed fails its
-// task with the block's error.
+// part in evaluated again (Trainer::RedoQuarantinedResults). Blocks whose records do not
+// reduce (too few or too many for the scenario's runs) stop the run (RunFailure).
 //
 // A block travels under its task's id shifted up 8 bits with the block's number below
 // (BlockTaskId): unique in the run, and clear of the verifier's copy byte (bits 56..63).

@@ -155,14 +155,13 @@ int RunTrain(const TrainOptions& options) {
     progress = dds.get();
   }
   Evaluator& farm = evaluator ? *evaluator : dds->evaluator();
-  const int in_process_threads = options.in_process ? ThreadsOrUsableCores(options.threads) : 0;
-  SlicingEvaluator slicing(farm, plan.definition.scenario(), ShotSlices(plan.config.dispatch()), [&farm, in_process_threads] {
-    return in_process_threads > 0 ? in_process_threads : farm.workers_alive();
-  });
-  if (ShotSlices(plan.config.dispatch()) != 1)
-    spdlog::info("shot slices: {}", ShotSlices(plan.config.dispatch()) == 0
-                                        ? std::string("auto (AutoSlices)")
-                                        : std::to_string(ShotSlices(plan.config.dispatch())) + " per evaluation");
+  // Auto's workers: the threads in-process, the live workers over DDS.
+  const int threads = options.in_process ? ThreadsOrUsableCores(options.threads) : 0;
+  const int slices = ShotSlices(plan.config.dispatch());
+  SlicingEvaluator slicing(farm, plan.definition.scenario(), slices,
+                           [&farm, threads] { return threads > 0 ? threads : farm.workers_alive(); });
+  if (slices != 1)
+    spdlog::info("shot slices: {}", slices == 0 ? std::string("auto") : std::to_string(slices) + " per evaluation");
   Trainer trainer(plan, slicing, options.out, progress);
   try {
     const TrainingOutcome outcome = trainer.Run(options.resume);

@@ -51,7 +51,8 @@ TEST(ShotSlicingTest, EverySliceCountGivesTheWholeEvaluationsResultsBitForBit) {
     const std::vector<TaskResult> got = sliced.EvaluateAll(tasks);
     ASSERT_EQ(got.size(), tasks.size());
     for (size_t i = 0; i < tasks.size(); ++i) ExpectSameBits(got[i], expected[i], "K " + std::to_string(k));
-    if (k > 1) EXPECT_EQ(sliced.Counters()["shot_slices"], 4 * k);
+    const nlohmann::json counters = sliced.Counters();
+    EXPECT_EQ(counters.value("shot_slices", 0), k > 1 ? 4 * k : 0) << "K 1 passes tasks through whole";
   }
 }
 
@@ -74,6 +75,7 @@ class TakingTurns : public Evaluator {
         r.worker = w;
         if (liars.count(w))
           for (double& v : r.block_records) v += 1;
+        if (short_answers.count(w)) r.block_records.pop_back();
         out.push_back(std::move(r));
         break;
       }
@@ -85,7 +87,7 @@ class TakingTurns : public Evaluator {
     if (!std::count(quarantined_.begin(), quarantined_.end(), w)) quarantined_.push_back(w);
   }
 
-  std::set<std::string> liars;
+  std::set<std::string> liars, short_answers;
   std::vector<std::uint64_t> ids;
 
  private:
@@ -126,6 +128,14 @@ TEST(ShotSlicingTest, AWorkerLyingAboutASliceIsCaughtQuarantinedAndItsSlicesRedo
     ExpectSameBits(got[i], expected[i], "task " + std::to_string(i));
     EXPECT_EQ(std::count(got[i].block_workers.begin(), got[i].block_workers.end(), "b"), 0);
   }
+}
+
+TEST(ShotSlicingTest, BlocksWhoseRecordsDoNotFitTogetherStopTheRun) {
+  const TrainingPlan plan = TinyPursuit();
+  TakingTurns workers(plan.definition, {"a"});
+  workers.short_answers = {"a"};
+  SlicingEvaluator sliced(workers, plan.definition.scenario(), 2, [] { return 1; });
+  EXPECT_THROW(sliced.EvaluateAll(RandomTasks(plan, 1)), RunFailure);
 }
 
 TEST(ShotSlicingTest, AutoSlicesGivesEveryWorkerTwoBlocksOnlyWhenTasksAreFewerThanTwicePerWorker) {
