@@ -21,6 +21,7 @@
 #include "local_workers.h"
 #include "trainer.h"
 #include "seeded_training.h"
+#include "shot_slicing.h"
 #include "space_reserve.h"
 #include "training_config.h"
 #include "util/input_error.h"
@@ -127,6 +128,11 @@ int RunTrain(const TrainOptions& options) {
   // After the config's hash: verification never changes results, so a run may be resumed with
   // or without it.
   if (options.verify_fraction) plan.config.mutable_dispatch()->set_verify_fraction(*options.verify_fraction);
+  // Slices never change results either.
+  if (options.shot_slices) {
+    SetShotSlices(*options.shot_slices, "--shot-slices", *plan.config.mutable_dispatch());
+    CheckShotSlices(plan.config.dispatch(), plan.definition.scenario(), "--shot-slices");
+  }
   PrepareOutDir(options, "checkpoint.pb");
   SetUpLogging(options.out);
   SpaceReserve reserve(options.out);
@@ -148,8 +154,15 @@ int RunTrain(const TrainOptions& options) {
     dds = std::make_unique<DdsTraining>(plan, options, &g_interrupted, &console);
     progress = dds.get();
   }
-  Evaluator& eval = evaluator ? *evaluator : dds->evaluator();
-  Trainer trainer(plan, eval, options.out, progress);
+  Evaluator& farm = evaluator ? *evaluator : dds->evaluator();
+  // Auto's workers: the threads in-process, the live workers over DDS.
+  const int threads = options.in_process ? ThreadsOrUsableCores(options.threads) : 0;
+  const int slices = ShotSlices(plan.config.dispatch());
+  SlicingEvaluator slicing(farm, plan.definition.scenario(), slices,
+                           [&farm, threads] { return threads > 0 ? threads : farm.workers_alive(); });
+  if (slices != 1)
+    spdlog::info("shot slices: {}", slices == 0 ? std::string("auto") : std::to_string(slices) + " per evaluation");
+  Trainer trainer(plan, slicing, options.out, progress);
   try {
     const TrainingOutcome outcome = trainer.Run(options.resume);
     spdlog::info("done: best fitness {:.17g} (GA {:.17g}, hill climbing {:.17g}, local maximum {}), {} evaluations",
