@@ -45,8 +45,10 @@ TEST(ObjectivesTest, GoalKeeperFollowsEquation7_4WithThePenalty) {
   t.north_angle_sum_deg = 100;          // mean 10
   t.seconds_in_goal = 2;
   EXPECT_NEAR(ScoreGoalKeeper(t), 1000 / (400 + 2000 + 20 * 110.0), 1e-12);
-  EXPECT_NEAR(ScoreGoalKeeper(t, {100, 0, 0}), 1000 / (400 + 2000 + 20 * 110.0 + 200), 1e-12);
-  EXPECT_NEAR(ScoreGoalKeeper(t, {100, 40, 3}), 1000 / (400 + 2000 + 20 * 110.0 + 200 + 120), 1e-12);
+  EXPECT_NEAR(ScoreGoalKeeper(t, {40, 100, 0, 0}), 1000 / (400 + 2000 + 20 * 110.0 + 200), 1e-12);
+  EXPECT_NEAR(ScoreGoalKeeper(t, {40, 100, 40, 3}), 1000 / (400 + 2000 + 20 * 110.0 + 200 + 120), 1e-12);
+  // goal_keeper.goal_penalty in place of the thesis's 40 per goal.
+  EXPECT_NEAR(ScoreGoalKeeper(t, {200, 0, 0, 0}), 1000 / (2000 + 2000 + 20 * 110.0), 1e-12);
 }
 
 }  // namespace

@@ -89,6 +89,7 @@ TEST(ScenarioConfigTest, BadSettingsNameTheFileAndField) {
   EXPECT_NE(ErrorOf("goal_defending { shots: -5 }").find("s.textproto: goal_defending.shots"), std::string::npos);
   EXPECT_NE(ErrorOf("target_pursuit { ball_positions: 6 }").find("target_pursuit.ball_positions"), std::string::npos);
   EXPECT_NE(ErrorOf("goal_keeper { displacement_probability: 1.5 }").find("displacement_probability"), std::string::npos);
+  EXPECT_NE(ErrorOf("goal_keeper { goal_penalty: -40 }").find("goal_keeper.goal_penalty: -40 is out of range"), std::string::npos);
   EXPECT_NE(ErrorOf("platform { robot_top_speed_mm_s: nan } goal_defending {}").find("robot_top_speed_mm_s"), std::string::npos);
   EXPECT_NE(ErrorOf("goal_defending { shot { min_speed_mm_s: 2000 max_speed_mm_s: 1000 } }").find("max_speed_mm_s"), std::string::npos);
   EXPECT_NE(ErrorOf("").find("no scenario"), std::string::npos);

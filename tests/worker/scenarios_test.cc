@@ -147,6 +147,21 @@ TEST(ScenariosTest, KeeperScenarioDisplacesAndCountsRecoveries) {
   EXPECT_GT(e.metrics.at("time_in_front_s"), 0);
 }
 
+// goal_keeper.goal_penalty charges each goal in place of Eq. 7.4's 40; unset, the thesis's.
+TEST(ScenariosTest, TheKeepersGoalPenaltyChargesEachGoal) {
+  const pb::Scenario thesis = Scenario("goal_keeper", 100);
+  pb::Scenario charged = thesis;
+  charged.mutable_goal_keeper()->set_goal_penalty(200);
+  pb::Scenario forty = thesis;
+  forty.mutable_goal_keeper()->set_goal_penalty(40);
+  const std::string network = "configs/networks/pong_keeper.textproto";
+  const Evaluation a = Eval(network, thesis, 3), b = Eval(network, charged, 3);
+  ASSERT_GT(a.metrics.at("goals"), 0);
+  EXPECT_EQ(a.metrics, b.metrics);
+  EXPECT_NEAR(1000 / b.fitness - 1000 / a.fitness, 160 * a.metrics.at("goals"), 1e-6);
+  EXPECT_EQ(Eval(network, forty, 3).fitness, a.fitness);
+}
+
 TEST(ScenariosTest, ADisplacedKeeperIsBackInGoalOnlyAcrossTheGoalMouth) {
   const double line_x = sim::field::kKeeperLineX;
   EXPECT_TRUE(KeeperBackInGoal(sim::Pose{line_x + 30, 150, 100}, line_x, 40, 15));

@@ -106,7 +106,8 @@ Evaluation RunGoalKeeper(const Network* network, const pb::Scenario& scenario, s
     player.Play(shot);
   }
   Evaluation e;
-  e.fitness = ScoreGoalKeeper(totals, {g.goal_entry_penalty(), g.unrecovered_penalty(), displacements - recoveries});
+  const double per_goal = g.goal_penalty() > 0 ? g.goal_penalty() : KeeperPenalties{}.per_goal;
+  e.fitness = ScoreGoalKeeper(totals, {per_goal, g.goal_entry_penalty(), g.unrecovered_penalty(), displacements - recoveries});
   const double iterations = static_cast<double>(std::max(1L, totals.iterations));
   e.metrics = ShotMetrics(totals);
   using namespace keeper_metric;
@@ -131,6 +132,8 @@ void Resolve(pb::Scenario& s, const Resolver& r) {
   r.Resolve(t, &T::recovery_distance_mm, &T::set_recovery_distance_mm, "goal_keeper.recovery_distance_mm", 40.0, 1.0, 1000.0);
   r.Resolve(t, &T::recovery_angle_deg, &T::set_recovery_angle_deg, "goal_keeper.recovery_angle_deg", 15.0, 0.1, 180.0);
   r.Resolve(t, &T::episode_shots, &T::set_episode_shots, "goal_keeper.episode_shots", 0, 0, 1000000);
+  // Left unset when unset, so that configs without it keep their hashes (and checkpoints).
+  if (t.goal_penalty() != 0) r.Resolve(t, &T::goal_penalty, &T::set_goal_penalty, "goal_keeper.goal_penalty", 40.0, 1.0, 1e6);
 }
 
 std::string Describe(const pb::Scenario& s) {

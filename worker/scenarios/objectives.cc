@@ -46,7 +46,7 @@ double ScoreGoalDefending(const ShotTotals& t) {
 double ScoreGoalKeeper(const ShotTotals& t, const KeeperPenalties& p) {
   const double avg_iter = MeanOverSteps(t.intercept_distance_sum_mm + 2.5 * t.line_distance_sum_mm +
                                    t.north_angle_sum_deg, t.iterations);
-  return 1000.0 / (40.0 * t.goals + 40.0 / 1000.0 * t.saved_distance_sum_mm + 20.0 * avg_iter +
+  return 1000.0 / (p.per_goal * t.goals + 40.0 / 1000.0 * t.saved_distance_sum_mm + 20.0 * avg_iter +
                    p.per_second_in_goal * t.seconds_in_goal + p.per_unrecovered * p.unrecovered);
 }
 

@@ -57,12 +57,13 @@ double MeanOverSteps(double sum, long steps);
 double ScoreGoalDefending(const ShotTotals& totals);
 // What the keeper scenario adds to Eq. 7.4 beyond the thesis (both 0 there).
 struct KeeperPenalties {
+  double per_goal = 40;              // goal_keeper.goal_penalty (the thesis's 40 when unset)
   double per_second_in_goal = 0;     // goal_keeper.goal_entry_penalty
   double per_unrecovered = 0;        // goal_keeper.unrecovered_penalty
   int unrecovered = 0;               // displacements not recovered before the ball's release
 };
 
-// Eq. 7.4: 1000 / (40 goals + 40/1000 x sum of distances in saves + 20 AvgIter
+// Eq. 7.4: 1000 / (per_goal x goals (the thesis: 40) + 40/1000 x sum of distances in saves + 20 AvgIter
 // + per_second_in_goal x seconds in the goal + per_unrecovered x unrecovered), AvgIter the
 // mean over steps of (distance to the interception point + 2.5 x distance to the keeper
 // line + |angle to north|).
