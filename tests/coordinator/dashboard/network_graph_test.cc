@@ -14,7 +14,8 @@ namespace {
 
 using nlohmann::json;
 
-// The keeper stage's pinned best network: three nested networks inside.
+// The keeper stage's pinned best network (keeper_home's nodes): four nested networks inside,
+// pursuit to the keeper line, rotation, defending and pursuit to the line's middle.
 std::unique_ptr<Network> Keeper() { return LoadNetwork(testing::Source("tests/data/golden/keeper/best.textproto")); }
 
 int Count(const json& level) {
@@ -46,7 +47,7 @@ TEST(NetworkGraphTest, HasEveryNodeOnceNestedOnesInsideTheirNetworksNode) {
       EXPECT_FALSE(node.contains("network"));
     }
   }
-  EXPECT_EQ(nested, 3);
+  EXPECT_EQ(nested, 4);
 }
 
 TEST(NetworkGraphTest, LabelsAnIfStatementsConnectionsTrueAndFalse) {
