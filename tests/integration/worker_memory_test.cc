@@ -122,12 +122,14 @@ TEST(WorkerMemoryTest, AFloodOfOversizedSamplesLeavesTheWorkerUnder512MB) {
   const double flood_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 
   // The worker says what it dropped: the batches beyond its genome bound, the runs beyond 64.
+  // It reads the flood first (about 160 MB): 15-20 s on a quiet machine, under the sanitizers
+  // or a load of 8 or more beyond 30 s (failed so four times), hence 90 s.
   ASSERT_TRUE(WaitFor([&] {
     for (const dds::WorkerStatusMsg& s : dds::TakeWorkerStatus(status_reader.get()))
       if (s.alive && !s.build_fingerprint.empty()) status = s;
     return status.drops.find("too many runs") != std::string::npos &&
            status.drops.find("excess") != std::string::npos;
-  }, seconds(30))) << status.drops << "\n" << ReadText(dir / "worker.log");
+  }, seconds(90))) << status.drops << "\n" << ReadText(dir / "worker.log");
   EXPECT_TRUE(FileContains(dir / "worker.log", "oversize")) << "Cyclone's MaxSampleSize dropped the 32 MiB samples";
 
   // The rogue's runs go with its writer (they hold the worker's 64 places), then a run served
