@@ -32,7 +32,10 @@
           </discovery_config>
           <!-- Multicast off: builtin endpoints avoid multicast, no multicast locator is
                listed, and Fast DDS 2.9 adds none once unicast locators are given (it rejects
-               an empty list). -->
+               an empty list). Measured (cgnp-fastdds-monitor under strace, in a network
+               namespace of its own, 6 s): it joins no multicast group (no IP_ADD_MEMBERSHIP)
+               and sends all 1103 datagrams to 127.0.0.1; its send socket only gets Fast DDS's
+               IP_MULTICAST_IF 127.0.0.1 and TTL 1, and nothing is sent to a 224/4 address. -->
           <avoid_builtin_multicast>true</avoid_builtin_multicast>
           <metatrafficUnicastLocatorList>
             <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
