@@ -69,20 +69,25 @@ add_library(cgnp_dashboard STATIC
   dashboard/app_script.cc
   dashboard/dashboard_command.cc
   dashboard/domain_readers.cc
+  dashboard/evaluate_request.cc
   dashboard/http_server.cc
   dashboard/listen_address.cc
   dashboard/live_history.cc
   dashboard/live_runs.cc
+  dashboard/network_edits.cc
   dashboard/network_graph.cc
   dashboard/network_script.cc
+  dashboard/one_off_evaluation.cc
   dashboard/pages.cc
   dashboard/replay.cc
   dashboard/replay_script.cc
   dashboard/routes.cc
   dashboard/run_folders.cc
+  dashboard/run_lookup.cc
   dashboard/run_networks.cc
   dashboard/runs_json.cc
   dashboard/seed_overlay.cc
+  dashboard/try_script.cc
   dashboard/worker_table.cc
 )
 target_include_directories(cgnp_dashboard PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

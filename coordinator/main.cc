@@ -72,6 +72,8 @@ int main(int argc, char** argv) {
       ->envname("CGNP_DASHBOARD_TOKEN");
   dash->add_option("--domain", dashboard.domain, "DDS domain id (default 0)")->check(CLI::Range(0, 232))->envname("CGNP_DOMAIN");
   dash->add_option("--dds-config", dashboard.dds_config, "Cyclone DDS config (default: configs/dds/loopback.xml)");
+  dash->add_flag("--allow-eval", dashboard.allow_eval,
+                 "Let the run page evaluate edited networks (in this process, one at a time, at most 1000 shots)");
 
   cgnp::ReportOptions report;
   CLI::App* rep = cgnp::AddReportCommand(app, report);

@@ -112,10 +112,14 @@ gtest_discover_tests(cgnp_coordinator_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABE
 # its HTTP server on 127.0.0.1 (a port the system picks) in this process. No DDS.
 add_executable(cgnp_dashboard_tests
   coordinator/dashboard/acting_node_test.cc
+  coordinator/dashboard/evaluate_request_test.cc
+  coordinator/dashboard/finished_keeper_run.cc
   coordinator/dashboard/http_server_test.cc
   coordinator/dashboard/listen_address_test.cc
   coordinator/dashboard/live_history_test.cc
+  coordinator/dashboard/network_edits_test.cc
   coordinator/dashboard/network_graph_test.cc
+  coordinator/dashboard/one_off_evaluation_test.cc
   coordinator/dashboard/replay_test.cc
   coordinator/dashboard/run_folders_test.cc
   coordinator/dashboard/run_networks_test.cc

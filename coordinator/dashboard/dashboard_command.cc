@@ -47,10 +47,15 @@ int RunDashboard(const DashboardOptions& options) {
   const std::function<DashboardView()> view = [&] {
     return live.View(folders ? folders->Scan() : std::vector<FolderRun>{});
   };
-  HttpServer server(address, options.token,
-                    [&](const HttpRequest& request) { return AnswerDashboard(request, view, options.token); });
+  OneOffEvaluations one_off;
+  OneOffEvaluations* const allowed = options.allow_eval ? &one_off : nullptr;
+  HttpServer server(address, options.token, [&](const HttpRequest& request) {
+    return AnswerDashboard(request, view, options.token, allowed);
+  });
   const int port = server.Bind();
   std::printf("cgnp-coordinator dashboard: %s\n", Url(address, port, options.token).c_str());
+  if (options.allow_eval)
+    std::fprintf(stderr, "--allow-eval: the run page evaluates edited networks in this process, on this host\n");
   std::fflush(stdout);
   CatchStopSignals();
   std::thread serving([&] { server.Serve(); });

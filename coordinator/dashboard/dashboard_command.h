@@ -13,11 +13,13 @@ struct DashboardOptions {
   std::string token;
   int domain = 0;
   std::string dds_config;
+  bool allow_eval = false;               // POST /api/evaluate (one_off_evaluation.h) answers
 };
 
 // `cgnp-coordinator dashboard`: serves the web view of the runs in --runs and of the live
 // runs on the DDS domain (a DDS monitor like `monitor`, through the same ProgressReader),
-// printing its URL on stdout, until SIGINT or SIGTERM. Throws InputError for bad flags: an
+// printing its URL on stdout, until SIGINT or SIGTERM. With allow_eval, the run page's "Try
+// a change" evaluates edited networks in this process (one at a time). Throws InputError for bad flags: an
 // address that is not one, a non-loopback one without --token, a --runs that is not a folder.
 int RunDashboard(const DashboardOptions& options);
 

@@ -5,6 +5,7 @@
 #include <httplib.h>
 
 #include <chrono>
+#include <optional>
 #include <thread>
 
 #include "util/input_error.h"
@@ -37,6 +38,24 @@ bool LoopbackHost(const std::string& header) {
   }
 }
 
+// Whether a POST may go to the handler: JSON, and from a page of this origin (browsers send
+// Origin with every POST they make; tools such as curl send none and are admitted).
+std::optional<HttpResponse> RefusedPost(const httplib::Request& req) {
+  const std::string type = req.get_header_value("Content-Type");
+  if (type.rfind("application/json", 0) != 0)
+    return HttpResponse{415, "text/plain; charset=utf-8", "a POST takes a JSON body (Content-Type: application/json)\n"};
+  const std::string origin = req.get_header_value("Origin");
+  if (req.has_header("Origin") && origin != "http://" + req.get_header_value("Host"))
+    return HttpResponse{403, "text/plain; charset=utf-8", "a POST must come from the dashboard's own pages\n"};
+  return std::nullopt;
+}
+
+HttpRequest RequestOf(const httplib::Request& req) {
+  HttpRequest request{req.path, {}, req.method == "POST" ? "POST" : "GET", req.method == "POST" ? req.body : ""};
+  for (const auto& [key, value] : req.params) request.query.try_emplace(key, value);
+  return request;
+}
+
 void Answer(const HttpResponse& answer, httplib::Response& res) {
   res.status = answer.status;
   res.set_content(answer.body, answer.content_type.c_str());
@@ -60,16 +79,21 @@ HttpServer::HttpServer(ListenAddress address, std::string token, Handler handler
                                 {"Referrer-Policy", "no-referrer"},
                                 {"Content-Security-Policy", "default-src 'self'; img-src 'self' data:"}});
   server_->set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
-    if (Admits(req.get_header_value("Host"), req.get_param_value("token"), req.get_header_value("Authorization")))
-      return httplib::Server::HandlerResponse::Unhandled;
-    Answer({401, "text/plain; charset=utf-8", "not authorised: this dashboard needs its token (?token=...)\n"}, res);
-    return httplib::Server::HandlerResponse::Handled;
+    if (!Admits(req.get_header_value("Host"), req.get_param_value("token"), req.get_header_value("Authorization"))) {
+      Answer({401, "text/plain; charset=utf-8", "not authorised: this dashboard needs its token (?token=...)\n"}, res);
+      return httplib::Server::HandlerResponse::Handled;
+    }
+    if (req.method == "POST")
+      if (const std::optional<HttpResponse> refused = RefusedPost(req)) {
+        Answer(*refused, res);
+        return httplib::Server::HandlerResponse::Handled;
+      }
+    return httplib::Server::HandlerResponse::Unhandled;
   });
-  server_->Get(".*", [this](const httplib::Request& req, httplib::Response& res) {
-    HttpRequest request{req.path, {}};
-    for (const auto& [key, value] : req.params) request.query.try_emplace(key, value);
-    Answer(handler_(request), res);
-  });
+  server_->set_payload_max_length(kMaxRequestBodyBytes);
+  const auto handle = [this](const httplib::Request& req, httplib::Response& res) { Answer(handler_(RequestOf(req)), res); };
+  server_->Get(".*", handle);
+  server_->Post(".*", handle);
 }
 
 HttpServer::~HttpServer() = default;

@@ -2,6 +2,7 @@
 #define CGNP_COORDINATOR_DASHBOARD_HTTP_SERVER_H_
 
 #include <atomic>
+#include <cstddef>
 #include <functional>
 #include <map>
 #include <memory>
@@ -15,11 +16,13 @@ class Server;
 
 namespace cgnp {
 
-// A GET as the dashboard's handler sees it, and its answer: plain structs, so that what
+// A request as the dashboard's handler sees it, and its answer: plain structs, so that what
 // the dashboard answers is tested without sockets.
 struct HttpRequest {
   std::string path;
   std::map<std::string, std::string> query;   // the first value of each parameter
+  std::string method = "GET";                 // GET (HEAD is answered as GET) or POST
+  std::string body = {};                      // a POST's, at most kMaxRequestBodyBytes
 };
 
 struct HttpResponse {
@@ -35,7 +38,14 @@ struct HttpResponse {
 //   - without one (loopback only, CheckToken), the Host header must name a loopback
 //     address or localhost, so that a web page elsewhere cannot reach the dashboard
 //     through a DNS name rebound to 127.0.0.1;
-//   - only GET and HEAD; pages may load nothing from other origins (Content-Security-Policy).
+//   - only GET, HEAD and POST; a POST only with a JSON body (Content-Type application/json:
+//     415 otherwise) of at most kMaxRequestBodyBytes (413), and from the dashboard's own
+//     pages (an Origin header, when there is one, naming the Host it was sent to: 403
+//     otherwise), so that a page elsewhere cannot make the dashboard work (a cross-origin
+//     JSON POST needs a preflight, which the dashboard never grants);
+//   - pages may load nothing from other origins (Content-Security-Policy).
+inline constexpr std::size_t kMaxRequestBodyBytes = 64 * 1024;
+
 class HttpServer {
  public:
   using Handler = std::function<HttpResponse(const HttpRequest&)>;

@@ -17,6 +17,22 @@ const char* ShadeName(report::NodeShade shade) {
   return "network";
 }
 
+// What "Try a change" edits (network_edits.h), as the node has it now.
+json Values(const pb::Node& type) {
+  if (type.has_if_statement()) {
+    const pb::IfStatement& n = type.if_statement();
+    return {{"variable", n.variable()}, {"comparison", pb::IfStatement::Comparison_Name(n.comparison())},
+            {"compare", n.compare()}};
+  }
+  if (type.has_set_wheels()) {
+    const pb::SetWheels& n = type.set_wheels();
+    return {{"movement", pb::SetWheels::Movement_Name(n.movement())}, {"speed_left", n.speed_left()},
+            {"speed_right", n.speed_right()}};
+  }
+  if (type.has_branch()) return {{"take", type.branch().take()}};
+  return json::object();
+}
+
 // One level; `reached`: whether the level's network is reached from the top's start.
 json Level(const Network& network, const std::string& prefix, bool reached, int& count) {
   const std::vector<bool> reachable = network.Reachable();
@@ -38,6 +54,7 @@ json Level(const Network& network, const std::string& prefix, bool reached, int&
                   {"shade", ShadeName(report::ShadeOf(type))},
                   {"label", report::NodeLabel(node, i)},
                   {"repeats", node.common.repeats},
+                  {"values", Values(type)},
                   {"reachable", reached && reachable[i]},
                   {"connections", std::move(connections)}};
     ++count;

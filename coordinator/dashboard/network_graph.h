@@ -13,6 +13,9 @@ namespace cgnp {
 //   {name, start, node_count (every node, nested ones included: DescribeNetwork's),
 //    nodes: [{index, path, type, kind ("judgement"/"processing"), shade ("judgement",
 //             "wheels", "fuzzy", "network"), label, repeats, reachable,
+//             values (what the run page's "Try a change" edits, as the node has them:
+//             {variable, comparison, compare} of an IfStatement, {movement, speed_left,
+//             speed_right} of a SetWheels, {take} of a Branch, {} otherwise),
 //             connections: [{to, label}], network (a nested network's level, without
 //             node_count; absent otherwise)}]}
 // `path` is DescribeNetwork's ("nodes[2].network.nodes[0]"), the same as a replay's acting

@@ -108,6 +108,8 @@ function drawLevel(el, level, prefix) {
     if (n.network) {
       svg(g, 'text', {x: kBoxW - 8, y: 16, 'text-anchor': 'end', class: 'open'}, '\u25b8 open');
       g.addEventListener('click', () => showLevel(n.path + '.network.'));
+    } else if (typeof chooseNode === 'function') {   // try.js: the node to edit
+      g.addEventListener('click', () => chooseNode(n.path));
     }
   });
   el.dataset.nodes = level.nodes.length;
@@ -143,6 +145,7 @@ function showLevel(prefix) {
   drawLevel(document.getElementById('network'), level, prefix);
   drawCrumbs(prefix);
   highlightNodes(graphState.highlight);
+  if (typeof onLevelShown === 'function') onLevelShown();   // try.js's form follows the level
 }
 
 // Marks the node that acted (or the nested network holding it) and the nodes that ran.

@@ -62,11 +62,35 @@ which workers it quarantined).</p>
 <section id="network-section">
 <h2>Best network <span id="network-file" class="muted"></span></h2>
 <nav id="network-crumbs"></nav>
+<div class="beside">
+<div class="graph-column">
 <div class="scroll graph"><svg id="network" role="img" aria-label="the run's best network"></svg></div>
 <p class="muted"><span class="key judgement">judgement</span> <span class="key wheels">wheels</span>
 <span class="key fuzzy">fuzzy engine</span> <span class="key network">nested network (click to open)</span>
 <span class="key acted">acting in the replay</span></p>
 <p id="network-message" class="muted"></p>
+</div>
+<aside id="try" hidden>
+<h3>Try a change</h3>
+<form id="try-form">
+<label>node <select id="try-node"></select></label>
+<div id="try-fields"></div>
+<label>shots <input id="try-shots" type="number" min="1" max="1000" placeholder="the training's"></label>
+<label>seed <input id="try-seed" inputmode="numeric" placeholder="the training's"></label>
+<div><button type="submit" id="try-evaluate">Evaluate</button>
+<button type="button" id="try-reset">undo changes</button></div>
+</form>
+<p id="try-changes" class="muted"></p>
+<p id="try-message" class="muted"></p>
+<div class="scroll"><table id="try-result" hidden>
+<thead><tr><th></th><th>original</th><th>edited</th><th>change</th></tr></thead><tbody></tbody>
+</table></div>
+<p><a id="try-download" download="edited.textproto" hidden>the edited network (a network file)</a></p>
+<p class="muted">A click on a node chooses it. Both networks play the same shots (the training's scenario
+and seed unless set here), evaluated in-process on the dashboard's host, not on the DDS workers, so DDS
+Security's permissions play no part; off unless the dashboard runs with <code>--allow-eval</code>.</p>
+</aside>
+</div>
 </section>
 <section id="replay-section">
 <h2>Replay</h2>
@@ -90,6 +114,7 @@ which workers it quarantined).</p>
 <script src="/app.js__Q__"></script>
 <script src="/network.js__Q__"></script>
 <script src="/replay.js__Q__"></script>
+<script src="/try.js__Q__"></script>
 </body>
 </html>
 )html";
@@ -153,6 +178,17 @@ svg .edge { fill: none; stroke: #333; stroke-width: 1.2; }
 svg .edge.unreached { stroke: #9a9a9a; stroke-dasharray: 4 3; }
 svg .arrowhead { fill: #333; }
 svg .edgelabel { font-size: 10px; fill: #1d2433; paint-order: stroke; stroke: #fff; stroke-width: 3px; }
+.beside { display: grid; grid-template-columns: minmax(0, 1fr) minmax(18rem, 27rem); gap: 1rem; align-items: start; }
+.graph-column { min-width: 0; }
+#try { border: 1px solid #dde1e8; background: #fff; padding: 0.5rem 0.8rem; font-size: 0.9rem; }
+#try h3 { font-size: 0.95rem; margin: 0.2rem 0 0.5rem; }
+#try-form, #try-fields { display: flex; flex-direction: column; gap: 0.4rem; }
+#try-form label { display: flex; justify-content: space-between; gap: 0.5rem; align-items: center; }
+#try-form input, #try-form select { width: 11rem; max-width: 60%; }
+#try-result td.up { color: #1f7a36; } #try-result td.down { color: #b3261e; }
+#try-result th, #try-result td { padding: 0.2rem 0.3rem; font-size: 0.8rem; }
+#try-result tbody th { font-weight: normal; color: #6b7485; white-space: normal; overflow-wrap: anywhere; }
+svg .node { cursor: pointer; }
 #replay-form { display: flex; flex-wrap: wrap; gap: 0.6rem; align-items: center; margin-bottom: 0.4rem; }
 #replay-form input { width: 7rem; }
 #replay-controls { display: flex; flex-wrap: wrap; gap: 0.5rem; align-items: center; margin-top: 0.4rem; max-width: 960px; }
@@ -169,6 +205,7 @@ svg .robot rect { fill: #1f5fbf; stroke: #fff; stroke-width: 4; }
 svg .robot .heading { stroke: #fff; stroke-width: 8; }
 svg .ball { fill: #ff8f00; stroke: #fff; stroke-width: 3; }
 #replay-outcome { font-weight: 600; min-height: 1.2em; }
+@media (max-width: 900px) { .beside { grid-template-columns: minmax(0, 1fr); } }
 @media (max-width: 600px) { th, td { padding: 0.25rem 0.3rem; font-size: 0.8rem; } }
 )css";
 

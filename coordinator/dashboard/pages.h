@@ -18,6 +18,7 @@ std::string RunPage(const std::string& asset_query);
 std::string_view AppScript();       // /app.js (app_script.cc)
 std::string_view NetworkScript();   // /network.js: the run page's network graph (network_script.cc)
 std::string_view ReplayScript();    // /replay.js: the run page's replay (replay_script.cc)
+std::string_view TryScript();       // /try.js: the run page's "Try a change" (try_script.cc)
 std::string_view StyleSheet();   // /style.css
 
 }  // namespace cgnp

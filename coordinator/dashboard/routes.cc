@@ -1,6 +1,7 @@
 #include "dashboard/routes.h"
 
 #include "dashboard/pages.h"
+#include "dashboard/run_lookup.h"
 #include "dashboard/run_networks.h"
 #include "util/json_text.h"
 
@@ -15,26 +16,26 @@ HttpResponse Json(const nlohmann::json& value) { return {200, kJson, JsonText(va
 
 HttpResponse NotFound(const std::string& what) { return {404, "text/plain; charset=utf-8", what + "\n"}; }
 
-std::string Param(const HttpRequest& request, const std::string& key) {
-  const auto it = request.query.find(key);
-  return it == request.query.end() ? "" : it->second;
-}
-
 }  // namespace
 
 HttpResponse AnswerDashboard(const HttpRequest& request, const std::function<DashboardView()>& view,
-                             const std::string& token) {
+                             const std::string& token, OneOffEvaluations* one_off) {
   const std::string asset_query = token.empty() ? "" : "?token=" + token;
   const std::string& path = request.path;
+  if (path == "/api/evaluate" && request.method == "POST")
+    return one_off == nullptr ? EvaluationsOff() : one_off->Answer(view(), request);
+  if (path == "/api/evaluate" || request.method == "POST")
+    return JsonError(405, path + ": " + (request.method == "POST" ? "GET only" : "POST only, with a JSON body"));
   if (path == "/") return {200, kHtml, RunsPage(asset_query)};
   if (path == "/run") return {200, kHtml, RunPage(asset_query)};
   if (path == "/app.js") return {200, kScript, std::string(AppScript())};
   if (path == "/network.js") return {200, kScript, std::string(NetworkScript())};
   if (path == "/replay.js") return {200, kScript, std::string(ReplayScript())};
+  if (path == "/try.js") return {200, kScript, std::string(TryScript())};
   if (path == "/style.css") return {200, "text/css; charset=utf-8", std::string(StyleSheet())};
   if (path == "/api/runs") return Json(RunsJson(view()));
   if (path == "/api/run") {
-    const std::string id = Param(request, "id");
+    const std::string id = QueryParam(request, "id");
     if (const auto run = RunJson(view(), id)) return Json(*run);
     return NotFound("no run " + id);
   }

@@ -1,150 +1,36 @@
 #include "dashboard/run_networks.h"
 
-#include <filesystem>
 #include <memory>
-#include <optional>
 #include <string>
-#include <vector>
 
-#include "cgnp/network_io.h"
 #include "dashboard/network_graph.h"
 #include "dashboard/replay.h"
-#include "run_outputs/network_files.h"
-#include "training_config.h"
-#include "util/hash.h"
-#include "util/input_error.h"
-#include "util/json_text.h"
-#include "util/text_file.h"
+#include "dashboard/run_lookup.h"
 #include "util/text_proto.h"
 
 namespace cgnp {
-namespace {
 
-namespace fs = std::filesystem;
 using nlohmann::json;
-
-constexpr char kFolderPrefix[] = "folder/";
-
-// A request the dashboard cannot answer, with its status.
-struct Refusal {
-  int status;
-  std::string message;
-};
-
-HttpResponse Error(int status, const std::string& message) {
-  return {status, "application/json", JsonText(json{{"error", message}}, 0)};
-}
-
-std::string Param(const HttpRequest& request, const std::string& key) {
-  const auto it = request.query.find(key);
-  return it == request.query.end() ? "" : it->second;
-}
-
-const FolderRun& FindRun(const DashboardView& view, const std::string& id) {
-  if (id.rfind("dds/", 0) == 0)
-    throw Refusal{409, id + ": a live run's networks are not on the DDS domain; its folder's row (folder/...) "
-                            "draws them once its coordinator writes them"};
-  if (id.rfind(kFolderPrefix, 0) == 0) {
-    const std::string name = id.substr(sizeof kFolderPrefix - 1);
-    for (const FolderRun& run : view.folders)
-      if (run.name == name) return run;
-  }
-  throw Refusal{404, "no run " + id};
-}
-
-bool IsFile(const fs::path& path) {
-  std::error_code error;
-  return fs::is_regular_file(path, error);
-}
-
-std::vector<std::string> NetworkFiles(const FolderRun& run) {
-  std::vector<std::string> files;
-  for (const char* file : {kBestNetworkFile, kGaBestNetworkFile, kGen0BestNetworkFile})
-    if (IsFile(fs::path(run.dir) / file)) files.push_back(file);
-  return files;
-}
-
-// The file `network` names in the run's folder, or its first network file.
-std::string ChooseFile(const FolderRun& run, const std::string& network) {
-  if (network.empty()) {
-    const std::vector<std::string> files = NetworkFiles(run);
-    if (files.empty()) throw Refusal{409, run.name + ": no network yet (" + kGen0BestNetworkFile + " comes after generation 0)"};
-    return files.front();
-  }
-  if (network.find('/') != std::string::npos || network.front() == '.')
-    throw Refusal{400, "network=" + network + ": a file name in the run's folder, without folders"};
-  if (!IsFile(fs::path(run.dir) / network)) throw Refusal{404, run.name + ": no network file " + network};
-  return network;
-}
-
-std::unique_ptr<Network> Load(const FolderRun& run, const std::string& file) {
-  try {
-    return LoadNetwork((fs::path(run.dir) / file).string());
-  } catch (const InputError& e) {
-    throw Refusal{422, e.what()};
-  }
-}
-
-// A whole decimal number in [0, max], else a 400 naming the parameter.
-std::uint64_t Number(const std::string& key, const std::string& text, std::uint64_t max) {
-  if (text.empty() || text.size() > 20 || text.find_first_not_of("0123456789") != std::string::npos)
-    throw Refusal{400, key + "=" + text + ": not a whole number"};
-  if (text.size() == 20 && text > "18446744073709551615") throw Refusal{400, key + "=" + text + ": too large"};
-  const unsigned long long value = std::stoull(text);
-  if (value > max) throw Refusal{400, key + "=" + text + ": at most " + std::to_string(max)};
-  return value;
-}
-
-TrainingScenario RunScenario(const FolderRun& run) {
-  if (!run.summary)
-    throw Refusal{409, run.name + ": no summary.json yet, so the config it trains (and its scenario) is not known "
-                                  "until the run ends"};
-  if (run.summary->config_path.empty())
-    throw Refusal{409, run.name + ": summary.json names no config_path (written before schema 1)"};
-  try {
-    return LoadTrainingScenario(run.summary->config_path, run.summary->preset.value_or(""));
-  } catch (const InputError& e) {
-    throw Refusal{422, e.what()};
-  }
-}
-
-// Whether the config file still has the bytes the run was trained with.
-bool ConfigUnchanged(const RunSummary& summary) {
-  return summary.config_content_hash.empty() || Hex64(Fnv1a64(ReadFile(summary.config_path))) == summary.config_content_hash;
-}
-
-template <typename Answer>
-HttpResponse Answering(const Answer& answer) {
-  try {
-    return {200, "application/json", JsonText(answer(), 0)};
-  } catch (const Refusal& refusal) {
-    return Error(refusal.status, refusal.message);
-  } catch (const InputError& e) {
-    return Error(400, e.what());
-  }
-}
-
-}  // namespace
 
 HttpResponse NetworkAnswer(const DashboardView& view, const HttpRequest& request) {
   return Answering([&] {
-    const std::string id = Param(request, "id");
-    const FolderRun& run = FindRun(view, id);
-    const std::string file = ChooseFile(run, Param(request, "network"));
-    return json{{"id", id}, {"file", file}, {"files", NetworkFiles(run)}, {"graph", NetworkGraph(*Load(run, file))}};
+    const std::string id = QueryParam(request, "id");
+    const FolderRun& run = FindFolderRun(view, id);
+    const std::string file = ChooseNetworkFile(run, QueryParam(request, "network"));
+    return json{{"id", id}, {"file", file}, {"files", NetworkFiles(run)}, {"graph", NetworkGraph(*LoadRunNetwork(run, file))}};
   });
 }
 
 HttpResponse ReplayAnswer(const DashboardView& view, const HttpRequest& request) {
   return Answering([&] {
-    const std::string id = Param(request, "id");
-    const FolderRun& run = FindRun(view, id);
-    const std::string file = ChooseFile(run, Param(request, "network"));
-    const std::unique_ptr<Network> network = Load(run, file);
+    const std::string id = QueryParam(request, "id");
+    const FolderRun& run = FindFolderRun(view, id);
+    const std::string file = ChooseNetworkFile(run, QueryParam(request, "network"));
+    const std::unique_ptr<Network> network = LoadRunNetwork(run, file);
     const TrainingScenario trained = RunScenario(run);
-    const std::string shot = Param(request, "shot"), seed = Param(request, "seed");
-    const int index = shot.empty() ? 0 : static_cast<int>(Number("shot", shot, 100000000));
-    const std::uint64_t evaluation_seed = seed.empty() ? trained.evaluation_seed : Number("seed", seed, UINT64_MAX);
+    const std::string shot = QueryParam(request, "shot"), seed = QueryParam(request, "seed");
+    const int index = shot.empty() ? 0 : static_cast<int>(WholeNumber("shot", shot, 100000000));
+    const std::uint64_t evaluation_seed = seed.empty() ? trained.evaluation_seed : WholeNumber("seed", seed, UINT64_MAX);
     json answer = Replay(*network, trained.scenario, evaluation_seed, index);
     answer.update({{"id", id}, {"file", file}, {"scenario_text", ToTextProto(trained.scenario)},
                    {"config_unchanged", ConfigUnchanged(*run.summary)}});

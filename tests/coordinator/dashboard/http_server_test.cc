@@ -100,6 +100,26 @@ TEST(HttpServerTest, WithoutATokenOnlyLoopbackHostNamesAreServed) {
     EXPECT_EQ(client.Get("/api/runs", {{"Host", host}})->status, 401) << host;
 }
 
+// A POST reaches the handler only as JSON, within its size, from the dashboard's own pages
+// (a browser's Origin naming the Host), so that a page elsewhere cannot make it work.
+TEST(HttpServerTest, APostIsJsonFromTheDashboardsOwnPagesOnly) {
+  Served served("", OneLiveRun);
+  httplib::Client client = served.Client();
+  const std::string host = "127.0.0.1:" + std::to_string(served.port());
+  const std::string body = R"({"id": "folder/keeper"})";
+  const auto off = client.Post("/api/evaluate", {{"Origin", "http://" + host}}, body, "application/json");
+  ASSERT_TRUE(off);
+  EXPECT_EQ(off->status, 403) << "reached the handler: evaluations are off without --allow-eval";
+  EXPECT_NE(off->body.find("--allow-eval"), std::string::npos) << off->body;
+  EXPECT_EQ(client.Post("/api/evaluate", body, "application/json")->status, 403) << "no Origin (curl): admitted";
+  const auto foreign = client.Post("/api/evaluate", {{"Origin", "http://evil.example"}}, body, "application/json");
+  EXPECT_EQ(foreign->status, 403);
+  EXPECT_NE(foreign->body.find("the dashboard's own pages"), std::string::npos) << foreign->body;
+  EXPECT_EQ(client.Post("/api/evaluate", {{"Origin", "null"}}, body, "application/json")->status, 403);
+  EXPECT_EQ(client.Post("/api/evaluate", body, "text/plain")->status, 415) << "a form's or a simple request's type";
+  EXPECT_EQ(client.Post("/api/evaluate", std::string(kMaxRequestBodyBytes + 1, ' '), "application/json")->status, 413);
+}
+
 TEST(HttpServerTest, APortInUseIsAnInputErrorNamingListen) {
   Served served("", OneLiveRun);
   HttpServer second(ParseListenAddress("127.0.0.1:" + std::to_string(served.port())), "",

@@ -66,5 +66,17 @@ TEST(NetworkGraphTest, LabelsAnIfStatementsConnectionsTrueAndFalse) {
   EXPECT_TRUE(seen);
 }
 
+// The values "Try a change" edits, as the node has them (the pinned keeper's node 1:
+// RobotLeftGoalDistance > 40; its pursuit's node 1 spins at 0.761).
+TEST(NetworkGraphTest, GivesTheValuesThePageEdits) {
+  const json graph = NetworkGraph(*Keeper());
+  EXPECT_EQ(graph["nodes"][1]["values"],
+            json({{"variable", "RobotLeftGoalDistance"}, {"comparison", "GREATER"}, {"compare", 40.0}}));
+  const json& spin = graph["nodes"][0]["network"]["nodes"][1];
+  EXPECT_EQ(spin["values"]["movement"], "ROTATE");
+  EXPECT_DOUBLE_EQ(spin["values"]["speed_left"].get<double>(), 0.761);
+  EXPECT_EQ(graph["nodes"][0]["values"], json::object()) << "a nested network: nothing but repeats and connections";
+}
+
 }  // namespace
 }  // namespace cgnp

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "command_runner.h"
+#include "finished_keeper_run.h"
 #include "run_outputs/network_files.h"
 #include "util/text_file.h"
 
@@ -22,16 +23,7 @@ using testing::TempDir;
 class RunNetworksTest : public ::testing::Test {
  protected:
   RunNetworksTest() {
-    fs::create_directories(dir_ / "keeper");
-    fs::copy_file(Source("tests/data/golden/keeper/best.textproto"), dir_ / "keeper/best.textproto");
-    FolderRun run;
-    run.name = "keeper";
-    run.dir = dir_ / "keeper";
-    run.summary = RunSummary{};
-    run.summary->status = "done";
-    run.summary->config_path = Source("configs/stages/keeper.textproto");
-    run.summary->preset = "tiny";
-    view_.folders.push_back(run);
+    view_.folders.push_back(testing::FinishedKeeperRun(dir_.path()));
     FolderRun underway;
     underway.name = "underway";
     underway.dir = dir_ / "underway";
