@@ -19,11 +19,13 @@
 #include <fstream>
 #include <limits>
 #include <optional>
+#include <thread>
 #include <tuple>
 #include <utility>
 
 #include <nlohmann/json.hpp>
 
+#include "cgnp/network_io.h"
 #include "dds/dds_config.h"
 #include "dds/messages.h"
 #include "dds/topics.h"
@@ -37,13 +39,14 @@ using std::chrono::seconds;
 
 class DashboardTest : public ::testing::Test {
  protected:
-  // Starts the dashboard on --runs dir_/runs and waits for the URL it prints.
-  void StartDashboard() {
+  // Starts the dashboard on --runs dir_/runs, with `flags` besides, and waits for the URL it prints.
+  void StartDashboard(const std::vector<std::string>& flags = {}) {
     std::filesystem::create_directories(dir_ / "runs");
-    dashboard_.emplace(std::vector<std::string>{CoordinatorBinary(), "dashboard", "--runs", dir_ / "runs", "--listen",
-                                                "127.0.0.1:0", "--domain", std::to_string(TestDomain()),
-                                                "--dds-config", LoopbackConfig()},
-                       dir_ / "dashboard.log");
+    std::vector<std::string> argv = {CoordinatorBinary(), "dashboard", "--runs", dir_ / "runs", "--listen",
+                                     "127.0.0.1:0", "--domain", std::to_string(TestDomain()),
+                                     "--dds-config", LoopbackConfig()};
+    argv.insert(argv.end(), flags.begin(), flags.end());
+    dashboard_.emplace(argv, dir_ / "dashboard.log");
     // The port the line "dashboard: http://127.0.0.1:PORT/" names (no <regex>: GCC 12's
     // warns under the sanitizer build).
     const std::string prefix = "dashboard: http://127.0.0.1:";
@@ -433,6 +436,69 @@ TEST_F(DashboardTest, TheBestNetworkIsDrawnAndAReplayEndsAsTheEvaluationScoresTh
   }
 }
 
+// What `cgnp-worker eval` says of `network` on `shots` shots of `scenario` with `seed`.
+json EvalJson(const TempDir& dir, const std::string& network, const std::string& scenario, int shots,
+              std::uint64_t seed, const std::string& name) {
+  const std::string log = dir / (name + ".json");
+  Process eval({WorkerBinary(), "eval", "--network", network, "--scenario", scenario, "--shots", std::to_string(shots),
+                "--seed", std::to_string(seed)},
+               log);
+  EXPECT_EQ(eval.Wait(seconds(60)), 0) << ReadText(log);
+  return json::parse(ReadText(log));
+}
+
+// The exact number a cell of the page's "Try a change" table holds (its data-value), NaN
+// when the page has no such cell.
+double TryCell(const std::string& page, const std::string& id) {
+  const std::string value = Attribute(Tag(page, id), "data-value");
+  return value.empty() ? std::numeric_limits<double>::quiet_NaN() : std::stod(value);
+}
+
+// "Try a change" through the page: a keeper run's best network with node 1's compare value
+// set in the form (40 -> 120), on 7 shots of the training's scenario with seed 5, evaluated
+// by the dashboard; the page shows the network as it is and its edit side by side, each
+// number exactly what `cgnp-worker eval` gives for the network file (the edit made here, with
+// protobuf, not by the dashboard) with the same shots and seed. A phone-sized screenshot of
+// the form and its result goes to the artifacts.
+TEST_F(DashboardTest, AChangeTriedOnThePageScoresAsCgnpWorkerEvalOfTheEditedNetworkFile) {
+  if (access(kChromium, X_OK) != 0) GTEST_SKIP() << kChromium << " is not installed (Debian's chromium)";
+  const std::string dir = dir_ / "runs/keeper";
+  WriteGoldenRun("keeper", dir);
+  StartDashboard({"--allow-eval"});
+  const json replay = GetJson("/api/replay?id=folder%2Fkeeper");
+  ASSERT_FALSE(replay.is_null());
+  const std::string scenario = dir_.File("trained.textproto", replay["scenario_text"].get<std::string>());
+  const std::string best = dir + "/best.textproto";
+  pb::Network edited = ParseNetworkText(ReadText(best), best);
+  ASSERT_EQ(edited.nodes(1).if_statement().compare(), 40);
+  edited.mutable_nodes(1)->mutable_if_statement()->set_compare(120);
+  const std::string edited_file = dir_.File("edited.textproto", NetworkToText(edited));
+  const int shots = 7;
+  const std::uint64_t seed = 5;
+  const json original_eval = EvalJson(dir_, best, scenario, shots, seed, "eval_original");
+  const json edited_eval = EvalJson(dir_, edited_file, scenario, shots, seed, "eval_edited");
+  ASSERT_NE(edited_eval["fitness"], original_eval["fitness"]) << "an edit that changes nothing tests nothing";
+
+  const std::string url = "http://127.0.0.1:" + std::to_string(port_) +
+                          "/run?id=folder%2Fkeeper&edit=nodes%5B1%5D&set.compare=120&try_shots=7&try_seed=5&evaluate=1";
+  const std::string page = RenderedPage(dir_, url, "render_try");
+  const std::string table = Tag(page, "try-result");
+  ASSERT_FALSE(table.empty()) << page;
+  EXPECT_EQ(table.find(" hidden"), std::string::npos) << table << "\n" << TextOf(page, "try-message");
+  EXPECT_EQ(Attribute(table, "data-shots"), "7");
+  EXPECT_EQ(Attribute(table, "data-seed"), "5");
+  EXPECT_EQ(Attribute(Tag(page, "try-changes"), "data-changes"), "1") << TextOf(page, "try-changes");
+  EXPECT_EQ(TryCell(page, "try-original-fitness"), original_eval["fitness"].get<double>());
+  EXPECT_EQ(TryCell(page, "try-edited-fitness"), edited_eval["fitness"].get<double>());
+  ASSERT_GT(edited_eval["metrics"].size(), 5u);
+  for (const auto& [metric, value] : edited_eval["metrics"].items()) {
+    EXPECT_EQ(TryCell(page, "try-edited-" + metric), value.get<double>()) << metric;
+    EXPECT_EQ(TryCell(page, "try-original-" + metric), original_eval["metrics"][metric].get<double>()) << metric;
+  }
+  const std::string png = Screenshot(dir_, url, "run_page_try_phone", 390, 2600);
+  EXPECT_GT(std::filesystem::exists(png) ? std::filesystem::file_size(png) : 0, 10000u) << png;
+}
+
 // A rogue participant on the run's domain, writing cgnp_generation under a real run's id.
 struct HistoryForger {
   explicit HistoryForger(int domain) : participant(dds::CreateParticipant(domain)) {
@@ -536,6 +602,114 @@ TEST_F(DashboardTest, ALateDashboardDrawsTheWholeForgedRunAndSeesWorkersAndTheCo
   EXPECT_NE(second.find("<tr data-id=\"w1\" class=\"alive\">"), std::string::npos);
   EXPECT_NE(second.find("<tr data-id=\"w2\" class=\"gone\">"), std::string::npos) << Tag(second, "workers");
   EXPECT_LT(std::stod("0" + Attribute(Tag(second, "curve"), "data-highest")), 100);
+}
+
+// What the dashboard reads off the domain, malformed, from a participant that is not the
+// run's: progress records and generations under the run's id with bytes that are not UTF-8,
+// numbers that are not finite, negative and huge generations; records and generations of
+// runs whose ids are not UTF-8 or empty; statuses under the worker's id (an impostor) and
+// under ids that are not UTF-8, with negative counts. The same kinds `monitor` is shown
+// (RogueParticipantTest) and the coordinator drops (MalformedSamplesTest).
+struct MalformedWriter {
+  explicit MalformedWriter(int domain) : participant(dds::CreateParticipant(domain)) {
+    const dds_entity_t p = participant.get();
+    progress_topic = dds::CreateTopic(p, dds::TopicKind::kProgress);
+    generation_topic = dds::CreateTopic(p, dds::TopicKind::kGeneration);
+    status_topic = dds::CreateTopic(p, dds::TopicKind::kWorkerStatus);
+    progress = dds::CreateWriter(p, progress_topic.get(), dds::TopicKind::kProgress);
+    generation = dds::CreateWriter(p, generation_topic.get(), dds::TopicKind::kGeneration);
+    status = dds::CreateWriter(p, status_topic.get(), dds::TopicKind::kWorkerStatus);
+  }
+
+  void Write(const std::string& run_id) {
+    const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+    const std::string garbage = "\xff\xfe\xc3(\xed\xa0\x80 \x01";
+    for (const std::string& id : {run_id, garbage, std::string(), run_id + garbage}) {
+      dds::Write(progress.get(), dds::Progress{.run_id = id, .name = "forged " + garbage, .phase = garbage,
+                                               .generation = -5, .generations = std::numeric_limits<int>::max(),
+                                               .best = nan, .mean = inf, .min = -inf, .evaluations_done = UINT64_MAX,
+                                               .elapsed_s = -inf, .eta_s = nan, .message = std::string(4096, '\xff')});
+      for (int g : {-1, 0, 3, std::numeric_limits<int>::max()})
+        dds::Write(generation.get(), dds::GenerationMsg{.run_id = id, .generation = g, .phase = garbage,
+                                                        .best = g == 3 ? 1e300 : nan, .mean = inf, .min = -inf,
+                                                        .evaluations = UINT64_MAX});
+    }
+    for (const std::string& worker : {std::string("w1"), garbage, std::string()})
+      dds::Write(status.get(), dds::WorkerStatusMsg{.worker_id = worker, .host = "forged " + garbage, .pid = -1,
+                                                    .threads = -8, .capacity = std::numeric_limits<int>::min(),
+                                                    .in_hand = -3, .tasks_done = UINT64_MAX,
+                                                    .build_fingerprint = garbage, .protocol_version = -1,
+                                                    .drops = garbage});
+  }
+
+  dds::Entity participant, progress_topic, generation_topic, status_topic, progress, generation, status;
+};
+
+// Whether every string in `value` is the text the run or the worker wrote: no forged text.
+bool Forged(const json& value) {
+  const std::string text = value.dump();
+  return text.find("forged") != std::string::npos;
+}
+
+TEST_F(DashboardTest, MalformedSamplesOnItsTopicsLeaveItAnsweringAndTheRunAsItIs) {
+  dds::SelectDdsConfig(LoopbackConfig());
+  const int domain = TestDomain();
+  StartDashboard();
+  const std::string config = WriteConfig(dir_, "sturdy", 1, "reassign_bound_s: 1", 12);
+  Process worker(WorkerCommand(domain, {"--worker-id", "w1"}), dir_ / "w1.log");
+  const std::string out = dir_ / "runs/sturdy";
+  Process coordinator(TrainCommand(config, out, domain), dir_ / "coordinator.log");
+  std::string id;
+  ASSERT_TRUE(WaitFor([&] { return !(id = LiveId("sturdy")).empty(); }, seconds(30))) << ReadText(dir_ / "dashboard.log");
+  const auto run_json = [&] { return GetJson("/api/run?id=" + QueryValue(id)); };
+  json before;
+  ASSERT_TRUE(WaitFor([&] { return !(before = run_json()).is_null() && before["workers"].size() == 1; }, seconds(20)));
+  const json honest_worker = before["workers"][0];
+
+  MalformedWriter rogue(domain);
+  for (int round = 0; round < 3; ++round) {
+    rogue.Write(id.substr(4));   // "dds/<run id>"
+    // Answering all the while, in JSON (the bytes that are not UTF-8 replaced, not passed on).
+    const auto runs = Get("/api/runs");
+    ASSERT_TRUE(runs) << "the dashboard stopped answering";
+    EXPECT_EQ(runs->status, 200);
+    EXPECT_NO_THROW(json::parse(runs->body)) << runs->body.substr(0, 400);
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  }
+  ASSERT_EQ(coordinator.Wait(seconds(120)), 0) << ReadText(dir_ / "coordinator.log");
+  ASSERT_TRUE(dashboard_->running()) << ReadText(dir_ / "dashboard.log");
+
+  // The run's row and curve are its own: as its summary and generations.csv say.
+  const json summary = Summary(out);
+  json live;
+  ASSERT_TRUE(WaitFor([&] { return !(live = run_json()).is_null() && live["run"]["status"] == "done"; }, seconds(10)))
+      << live.dump();
+  EXPECT_FALSE(Forged(live["run"])) << live["run"].dump();
+  EXPECT_EQ(live["run"]["stage"], "sturdy");
+  EXPECT_EQ(live["run"]["best"], summary["best_fitness"]);
+  const json folder = GetJson("/api/run?id=folder%2Fsturdy");
+  ASSERT_FALSE(folder.is_null());
+  EXPECT_EQ(live["curve"], folder["curve"]) << "the live curve is the run's generations.csv, point for point";
+  // The worker's row is its own: the impostor's status changed nothing of it.
+  ASSERT_FALSE(live["workers"].empty());
+  for (const json& w : live["workers"])
+    if (w["id"] == "w1") {
+      EXPECT_EQ(w["host"], honest_worker["host"]);
+      EXPECT_EQ(w["threads"], honest_worker["threads"]);
+      EXPECT_EQ(w["capacity"], honest_worker["capacity"]);
+    }
+  // The forged runs show as rows of their own, their text replaced where it was not UTF-8.
+  const auto runs = Get("/api/runs");
+  ASSERT_TRUE(runs);
+  const json rows = json::parse(runs->body)["runs"];
+  int forged = 0;
+  for (const json& row : rows) forged += Forged(row);
+  EXPECT_GE(forged, 1) << rows.dump();
+  EXPECT_EQ(Row(id)["best"], summary["best_fitness"]);
+  if (access(kChromium, X_OK) != 0) return;
+  const std::string page = RenderedPage(dir_, "http://127.0.0.1:" + std::to_string(port_) + "/", "render_malformed");
+  EXPECT_NE(page.find("<tr data-id=\"" + id + "\">"), std::string::npos) << page;
+  EXPECT_NE(page.find("<tr data-id=\"folder/sturdy\">"), std::string::npos);
 }
 
 }  // namespace
