@@ -203,7 +203,7 @@ svg .trail { fill: none; stroke-width: 5; opacity: 0.7; }
 svg .trail.robot { stroke: #9cc3ff; } svg .trail.ball { stroke: #ffb74d; }
 svg .robot rect { fill: #1f5fbf; stroke: #fff; stroke-width: 4; }
 svg .robot .heading { stroke: #fff; stroke-width: 8; }
-svg .ball { fill: #ff8f00; stroke: #fff; stroke-width: 3; }
+svg circle.ball { fill: #ff8f00; stroke: #fff; stroke-width: 3; }
 #replay-outcome { font-weight: 600; min-height: 1.2em; }
 @media (max-width: 900px) { .beside { grid-template-columns: minmax(0, 1fr); } }
 @media (max-width: 600px) { th, td { padding: 0.25rem 0.3rem; font-size: 0.8rem; } }
