@@ -11,17 +11,20 @@
 #       FLAGS go to cgnp-sim-bench (Google Benchmark's --benchmark_* flags).
 #
 #   ./scripts/bench.sh --dispatch [FLAGS]   the dispatch benchmark, cgnp-dispatch-bench
-#                                           (coordinator/bench/), about a minute:
+#                                           (coordinator/bench/), about 5 minutes:
 #       1. raw Cyclone DDS round trips of TaskBatch / ResultBatch samples to an echo process;
 #       2. dispatch capacity: tasks/s of DdsDispatcher::EvaluateAll over 2 worker processes
 #          with a no-op evaluation, at the defaults (batch_size 16, capacity 32 x threads), at
 #          batch_size 1, and with workers started with --capacity N, beside the raw figures;
-#       3. efficiency: Goal Defending evaluations/s on 2 local workers over DDS against
-#          in-process threads, the ratio DDS / in-process, and a bit-for-bit check of the
-#          results (exit status 1 when they differ).
+#       3. efficiency: Goal Defending evaluations/s and CPU per evaluation (every process)
+#          on 2 local workers over DDS against in-process threads, 5 repetitions of A B B A
+#          on the quiet machine and 5 beside 2 spinning processes, the ratios' spread
+#          against 0.97, and a bit-for-bit check of the results (exit status 1 when they
+#          differ); about 3-5 minutes.
 #       FLAGS go to cgnp-dispatch-bench: --quick (tiny), --part raw|dispatch|efficiency,
 #       --domain D (uses D..D+3, within 200..219; default 210), --capacity N (repeatable),
-#       --tasks N, --genomes N, --shots N; --help lists them all. Every participant uses
+#       --tasks N, --genomes N, --shots N, --efficiency-repetitions N,
+#       --competing-load N; --help lists them all. Every participant uses
 #       configs/dds/loopback.xml (--dds-config): loopback only.
 #
 #   ./scripts/bench.sh --all                both, with their default settings.

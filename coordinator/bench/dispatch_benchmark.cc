@@ -20,23 +20,25 @@
 //      this process (dispatcher and Cyclone's threads) and in the workers, context switches
 //      per task, and the rate as a share of the raw rate with the same samples in flight.
 //      Every result is checked (fitness = sum of the genome).
-//   3. Efficiency. Real Goal Defending evaluations (configs/smoke.textproto's template and
-//      configs/scenarios/goal_defending.textproto at 200 shots; 200 distinct random genomes
-//      drawn by cgnp::SimpleGa::InitialPopulation) on 2 local workers over DDS (1
-//      thread each) against cgnp::InProcessEvaluator on 2 threads, the same genomes, in
-//      rounds A B B A over chunks of 100 genomes, so that a drift in the machine's speed hits
-//      both alike. Evaluations per second of each and the ratio DDS / in-process (of the
-//      totals, and the median of the chunks'); how busy the evaluation threads were,
-//      the CPU time per evaluation (this process and the workers) and the share of the two
-//      cores used, since other processes on the machine skew the wall-clock ratio (the CPU
-//      ratio does not depend on them). The results must be bit-identical (fitness and every
-//      metric) over every round: otherwise the program says so and exits 1.
+//   3. Efficiency (issue 15, "No DDS tax, under load too"). Real Goal Defending evaluations
+//      (configs/smoke.textproto's template and configs/scenarios/goal_defending.textproto at
+//      200 shots; 200 distinct random genomes drawn by cgnp::SimpleGa::InitialPopulation) on
+//      2 local workers over DDS (1 thread each) against cgnp::InProcessEvaluator on 2
+//      threads, the same genomes, in rounds A B B A over chunks of 100 genomes, so that a
+//      drift in the machine's speed hits both alike. That is one repetition; 5 of them
+//      (--efficiency-repetitions) on the quiet machine, then 5 beside a fixed competing load
+//      (--competing-load N processes of this binary that only spin; 2 unless told, 0 for
+//      none). Each repetition's ratios DDS / in-process of evaluations per second and
+//      in-process / DDS of CPU per evaluation (user and system CPU of this process and of
+//      every worker, from /proc), then their mean, sd and range against the 0.97 target. The
+//      results must be bit-identical (fitness and every metric) over every round: otherwise
+//      the program says so and exits 1.
 //
 // Every participant uses the loopback config (--dds-config, default configs/dds/
 // loopback.xml of the source tree), passed on to every process started; the parts use DDS
 // domains D .. D+3 (--domain D, default 210; all within 200..219). Worker and echo logs go
 // to a temporary folder, kept and named when something fails. --quick makes every part tiny
-// (for ctest's smoke run, a few seconds). A full run takes under a minute on two cores.
+// (for ctest's smoke run, a few seconds). A full run takes 3-5 minutes on two cores (part 3 most of it).
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -106,6 +108,9 @@ struct Options {
   int raw_round_trips = 3000;
   int genomes = 200;
   int shots = 200;
+  int efficiency_repetitions = 5;   // of A B B A, per condition, in part 3
+  int competing_load = 2;           // spinning processes beside part 3's second condition (0: none)
+  bool spin = false;                // internal: be one of them
   std::uint64_t seed = 1;
 };
 
@@ -638,6 +643,149 @@ std::string Compare(const std::vector<TaskResult>& a, const std::vector<TaskResu
   return "";
 }
 
+// One repetition: every genome in rounds A B B A (A in-process, B over DDS) over chunks of
+// 100 genomes (about a GA generation: 120 by default), so that a burst of load from other
+// processes hits few rounds, and both kinds alike. Index 0 is in-process, 1 DDS.
+struct Repetition {
+  double seconds[2] = {0, 0};   // wall clock
+  double cpu[2] = {0, 0};       // this process and the workers, user + system
+  double busy[2] = {0, 0};      // evaluation threads' own timing
+  std::string difference;       // "" when every round's results equal the first's
+  size_t compared = 0;          // values compared per round
+};
+
+Repetition RunRepetition(DdsDispatcher& dispatcher, InProcessEvaluator& in_process, Workers& workers,
+                         const std::vector<Genome>& genomes, std::uint64_t& next_id) {
+  const size_t chunk = std::min<size_t>(100, genomes.size());
+  constexpr bool kOrder[4] = {false, true, true, false};
+  std::vector<std::vector<TaskResult>> results(4, std::vector<TaskResult>(genomes.size()));
+  Repetition rep;
+  for (size_t first = 0; first < genomes.size(); first += chunk) {
+    const size_t last = std::min(genomes.size(), first + chunk);
+    const std::vector<Genome> part(genomes.begin() + first, genomes.begin() + last);
+    for (int round = 0; round < 4; ++round) {
+      const bool dds_round = kOrder[round];
+      const std::vector<EvaluationTask> tasks = Tasks(part, next_id, part.size());
+      const Cpu cpu0 = SelfCpuSeconds(), wcpu0 = workers.CpuSeconds();
+      const auto start = Clock::now();
+      std::vector<TaskResult> r = dds_round ? dispatcher.EvaluateAll(tasks) : in_process.EvaluateAll(tasks);
+      rep.seconds[dds_round] += Seconds(Clock::now() - start);
+      rep.cpu[dds_round] += (SelfCpuSeconds() - cpu0).total() + (workers.CpuSeconds() - wcpu0).total();
+      if (dds_round) workers.CheckRunning();
+      for (const TaskResult& t : r) rep.busy[dds_round] += t.seconds;
+      std::move(r.begin(), r.end(), results[round].begin() + first);
+    }
+  }
+  for (int round = 1; round < 4 && rep.difference.empty(); ++round) {
+    rep.difference = Compare(results[0], results[round], rep.compared);
+    if (!rep.difference.empty())
+      rep.difference = std::string(kOrder[round] ? "over DDS" : "in-process, again") + " (round " +
+                       std::to_string(round + 1) + " of A B B A): " + rep.difference;
+  }
+  return rep;
+}
+
+// Processes that only spin (this binary with --spin), the fixed competing load of part 3.
+std::vector<std::unique_ptr<Child>> StartSpinners(int n, const std::string& log_dir) {
+  std::vector<std::unique_ptr<Child>> spinners;
+  for (int i = 0; i < n; ++i)
+    spinners.push_back(std::make_unique<Child>(std::vector<std::string>{SelfBinary(), "--spin"},
+                                               log_dir + "/spinner-" + std::to_string(i) + ".log"));
+  return spinners;
+}
+
+[[noreturn]] int RunSpin() {
+  volatile std::uint64_t n = 0;
+  for (;;) n = n + 1;   // until SIGTERM
+}
+
+struct Spread {
+  double mean = 0, sd = 0, min = 0, max = 0;
+};
+
+Spread SpreadOf(const std::vector<double>& v) {
+  Spread s{0, 0, *std::min_element(v.begin(), v.end()), *std::max_element(v.begin(), v.end())};
+  for (double x : v) s.mean += x / v.size();
+  for (double x : v) s.sd += (x - s.mean) * (x - s.mean);
+  s.sd = v.size() > 1 ? std::sqrt(s.sd / (v.size() - 1)) : 0;
+  return s;
+}
+
+std::string SpreadText(const Spread& s) {
+  return Fixed(s.mean, 3) + " +- " + Fixed(s.sd, 3) + " (" + Fixed(s.min, 3) + "-" + Fixed(s.max, 3) + ")";
+}
+
+// The repetitions of one condition (`spinners` competing processes), a row each, then the
+// two ratios' spread against the 0.97 target. False when results differed.
+bool RunCondition(const Options& o, int spinners, const std::string& log_dir, DdsDispatcher& dispatcher,
+                  InProcessEvaluator& in_process, Workers& workers, const std::vector<Genome>& genomes,
+                  std::uint64_t& next_id) {
+  const auto load = StartSpinners(spinners, log_dir);
+  if (spinners > 0) std::this_thread::sleep_for(1s);   // let them take their share first
+  std::printf("  %s: %d repetitions of A B B A over %zu genomes (load average %s)\n",
+              spinners ? (std::to_string(spinners) + " spinning processes beside").c_str() : "quiet",
+              o.efficiency_repetitions, genomes.size(), LoadAverage().c_str());
+  Table t({"repetition", "in-process s", "DDS s", "evaluations/s DDS / in-process", "CPU/evaluation in-process / DDS",
+           "CPU ms/evaluation in-process", "DDS", "cores used in-process", "DDS"});
+  std::vector<double> rate_ratios, cpu_ratios;
+  const double n = 2.0 * genomes.size();
+  for (int r = 0; r < o.efficiency_repetitions; ++r) {
+    const Repetition rep = RunRepetition(dispatcher, in_process, workers, genomes, next_id);
+    if (!rep.difference.empty()) {
+      std::printf("  RESULTS DIFFER between in-process and DDS: %s\n", rep.difference.c_str());
+      return false;
+    }
+    rate_ratios.push_back(rep.seconds[0] / rep.seconds[1]);
+    cpu_ratios.push_back(rep.cpu[0] / rep.cpu[1]);
+    t.Add({std::to_string(r + 1), Fixed(rep.seconds[0], 3), Fixed(rep.seconds[1], 3), Fixed(rate_ratios.back(), 3),
+           Fixed(cpu_ratios.back(), 3), Fixed(1e3 * rep.cpu[0] / n, 2), Fixed(1e3 * rep.cpu[1] / n, 2),
+           Fixed(rep.cpu[0] / rep.seconds[0], 2), Fixed(rep.cpu[1] / rep.seconds[1], 2)});
+    if (r == 0)
+      std::printf("  (results bit-identical in all 4 rounds of every repetition: %zu genomes, %zu values each)\n",
+                  genomes.size(), rep.compared);
+  }
+  t.Print();
+  const Spread rate = SpreadOf(rate_ratios), cpu = SpreadOf(cpu_ratios);
+  auto verdict = [](const Spread& s) { return s.mean >= 0.97 ? "met" : "MISSED"; };
+  std::printf("  evaluations/s, DDS / in-process: %s; target >= 0.97: %s\n", SpreadText(rate).c_str(), verdict(rate));
+  std::printf("  CPU per evaluation, in-process / DDS (coordinator and workers): %s; target >= 0.97: %s\n\n",
+              SpreadText(cpu).c_str(), verdict(cpu));
+  return true;
+}
+
+// Part 3: Goal Defending evaluations over DDS against in-process, quiet and beside a fixed
+// competing load. False when results differed.
+bool RunEfficiency(const Options& o, const Setup& setup, const std::string& log_dir) {
+  TrainingPlan plan = setup.plan;
+  pb::Scenario scenario = LoadScenario(o.scenario);
+  if (!scenario.has_goal_defending()) throw InputError(o.scenario + ": not a Goal Defending scenario");
+  scenario.mutable_goal_defending()->set_shots(o.shots);
+  *plan.definition.mutable_scenario() = ResolveScenario(scenario, o.scenario);
+  const std::vector<Genome> genomes = DrawGenomes(setup, o.genomes, o.seed + 1, true);
+  std::printf("3. Efficiency: %d distinct random genomes, Goal Defending at %d shots (%s, %s); %d workers x 1 thread "
+              "over DDS against 2 in-process threads\n",
+              o.genomes, o.shots, std::filesystem::path(o.config).filename().c_str(),
+              std::filesystem::path(o.scenario).filename().c_str(), o.workers);
+  const int domain = o.domain + 3;
+  Options wo = o;
+  wo.worker_threads = 1;
+  Workers workers(wo, log_dir, domain, /*noop=*/false, 0);
+  const dds::Entity participant = dds::CreateParticipant(domain);
+  pb::DispatchSettings settings = plan.config.dispatch();
+  settings.set_no_worker_timeout_s(30);
+  DdsDispatcher dispatcher(participant.get(), plan.definition, settings, nullptr);
+  InProcessEvaluator in_process(plan.definition, 2, settings.max_task_failures(), nullptr);
+  std::uint64_t next_id = 1;
+  const std::vector<Genome> warm = DrawGenomes(setup, 4, o.seed + 2, true);   // other genomes through both
+  WarmUp(dispatcher, workers, o.workers, warm, next_id, warm.size());
+  in_process.EvaluateAll(Tasks(warm, next_id, warm.size()));
+  std::vector<int> conditions = {0};
+  if (o.competing_load > 0) conditions.push_back(o.competing_load);
+  for (const int spinners : conditions)
+    if (!RunCondition(o, spinners, log_dir, dispatcher, in_process, workers, genomes, next_id)) return false;
+  return true;
+}
+
 }  // namespace
 
 int RunBenchmark(Options o) {
@@ -647,6 +795,8 @@ int RunBenchmark(Options o) {
     o.raw_round_trips = 200;
     o.genomes = 8;
     o.shots = 20;
+    o.efficiency_repetitions = 1;
+    o.competing_load = 0;
   }
   if (o.domain < 200 || o.domain + 3 > 219) throw InputError("--domain: D .. D+3 must lie within 200..219");
   if (!std::filesystem::exists(o.dds_config)) throw InputError(o.dds_config + ": --dds-config: no such file");
@@ -775,121 +925,7 @@ int RunBenchmark(Options o) {
 
     // Part 3.
     bool differ = false;
-    if (all || o.part == "efficiency") {
-      TrainingPlan plan = setup.plan;
-      pb::Scenario scenario = LoadScenario(o.scenario);
-      if (!scenario.has_goal_defending()) throw InputError(o.scenario + ": not a Goal Defending scenario");
-      scenario.mutable_goal_defending()->set_shots(o.shots);
-      *plan.definition.mutable_scenario() = ResolveScenario(scenario, o.scenario);
-      const std::vector<Genome> genomes = DrawGenomes(setup, o.genomes, o.seed + 1, true);
-      std::printf("3. Efficiency: %d distinct random genomes, Goal Defending at %d shots (%s, %s)\n", o.genomes,
-                  o.shots, std::filesystem::path(o.config).filename().c_str(),
-                  std::filesystem::path(o.scenario).filename().c_str());
-      const int domain = o.domain + 3;
-      Options wo = o;
-      wo.worker_threads = 1;
-      Workers workers(wo, log_dir, domain, /*noop=*/false, 0);
-      const dds::Entity participant = dds::CreateParticipant(domain);
-      pb::DispatchSettings settings = plan.config.dispatch();
-      settings.set_no_worker_timeout_s(30);
-      DdsDispatcher dispatcher(participant.get(), plan.definition, settings, nullptr);
-      InProcessEvaluator in_process(plan.definition, 2, settings.max_task_failures(), nullptr);
-      std::uint64_t next_id = 1;
-      // Warm-up: a few other genomes through both.
-      const std::vector<Genome> warm = DrawGenomes(setup, 4, o.seed + 2, true);
-      WarmUp(dispatcher, workers, o.workers, warm, next_id, warm.size());
-      in_process.EvaluateAll(Tasks(warm, next_id, warm.size()));
-
-      // Rounds A B B A (A in-process, B over DDS) over chunks of 100 genomes (about a GA
-      // generation: 120 by default), so that a burst of load from other processes hits few
-      // rounds, and both kinds alike.
-      const size_t chunk = std::min<size_t>(100, genomes.size());
-      const size_t chunks = (genomes.size() + chunk - 1) / chunk;
-      constexpr bool kOrder[4] = {false, true, true, false};
-      std::vector<std::vector<TaskResult>> results(4, std::vector<TaskResult>(genomes.size()));
-      struct Chunk {
-        double seconds[2] = {0, 0}, cpu[2] = {0, 0};
-        size_t size = 0;
-      };
-      std::vector<Chunk> per_chunk(chunks);
-      double total[2] = {0, 0}, busy[2] = {0, 0}, cpu_total[2] = {0, 0};
-      double least_share = 1;
-      for (size_t c = 0; c < chunks; ++c) {
-        const size_t first = c * chunk, last = std::min(genomes.size(), first + chunk);
-        const std::vector<Genome> part(genomes.begin() + first, genomes.begin() + last);
-        per_chunk[c].size = part.size();
-        for (int round = 0; round < 4; ++round) {
-          const bool dds_round = kOrder[round];
-          const std::vector<EvaluationTask> tasks = Tasks(part, next_id, part.size());
-          const Cpu cpu0 = SelfCpuSeconds(), wcpu0 = workers.CpuSeconds();
-          const auto start = Clock::now();
-          std::vector<TaskResult> r = dds_round ? dispatcher.EvaluateAll(tasks) : in_process.EvaluateAll(tasks);
-          const double seconds = Seconds(Clock::now() - start);
-          const double cpu = (SelfCpuSeconds() - cpu0).total() + (workers.CpuSeconds() - wcpu0).total();
-          if (dds_round) workers.CheckRunning();
-          for (const TaskResult& t : r) busy[dds_round] += t.seconds;
-          per_chunk[c].seconds[dds_round] += seconds;
-          per_chunk[c].cpu[dds_round] += cpu;
-          total[dds_round] += seconds;
-          cpu_total[dds_round] += cpu;
-          least_share = std::min(least_share, cpu / (2 * seconds));
-          std::move(r.begin(), r.end(), results[round].begin() + first);
-        }
-      }
-      std::string difference;
-      size_t compared = 0;
-      for (int round = 1; round < 4 && difference.empty(); ++round) {
-        difference = Compare(results[0], results[round], compared);
-        if (!difference.empty())
-          difference = std::string(kOrder[round] ? "over DDS" : "in-process, again") + " (round " +
-                       std::to_string(round + 1) + " of A B B A): " + difference;
-      }
-
-      Table t({"genomes", "in-process s (A + A)", "DDS s (B + B)", "ratio DDS / in-process", "CPU used: in-process",
-               "DDS"});
-      std::vector<double> ratios;
-      for (size_t c = 0; c < chunks; ++c) {
-        const Chunk& k = per_chunk[c];
-        ratios.push_back(k.seconds[0] / k.seconds[1]);
-        t.Add({std::to_string(c * chunk + 1) + "-" + std::to_string(c * chunk + k.size), Fixed(k.seconds[0], 3),
-               Fixed(k.seconds[1], 3), Fixed(ratios.back(), 3), Fixed(100 * k.cpu[0] / (2 * k.seconds[0]), 1) + "%",
-               Fixed(100 * k.cpu[1] / (2 * k.seconds[1]), 1) + "%"});
-      }
-      t.Print();
-      std::printf("\n");
-      const double n = 2.0 * genomes.size();
-      Table sum({"evaluator", "evaluations", "seconds", "evaluations/s", "evaluation threads busy", "CPU ms/evaluation",
-                 "CPU used of 2 cores"});
-      sum.Add({"in-process, 2 threads", Thousands(n), Fixed(total[0], 3), Fixed(n / total[0], 1),
-               Fixed(100 * busy[0] / (2 * total[0]), 1) + "%", Fixed(1e3 * cpu_total[0] / n, 2),
-               Fixed(100 * cpu_total[0] / (2 * total[0]), 1) + "%"});
-      sum.Add({"DDS, " + std::to_string(o.workers) + " workers x 1 thread", Thousands(n), Fixed(total[1], 3),
-               Fixed(n / total[1], 1), Fixed(100 * busy[1] / (o.workers * total[1]), 1) + "%",
-               Fixed(1e3 * cpu_total[1] / n, 2), Fixed(100 * cpu_total[1] / (2 * total[1]), 1) + "%"});
-      sum.Print();
-      const double ratio = total[0] / total[1];
-      const bool met = ratio >= 0.95;
-      std::sort(ratios.begin(), ratios.end());
-      const double median = ratios.size() % 2 ? ratios[ratios.size() / 2]
-                                              : (ratios[ratios.size() / 2 - 1] + ratios[ratios.size() / 2]) / 2;
-      std::printf("  ratio DDS / in-process (evaluations/s): %.3f; target >= 0.95: %s\n", ratio, met ? "met" : "MISSED");
-      std::printf("  median of the %zu chunks' ratios: %.3f\n", ratios.size(), median);
-      std::printf("  ratio of CPU per evaluation, in-process / DDS (coordinator and workers): %.3f\n",
-                  cpu_total[0] / cpu_total[1]);
-      if (least_share < 0.9)
-        std::printf("  NOTE: a round used only %.0f%% of the 2 cores: other processes were running, and the\n"
-                    "  wall-clock ratio says more about them than about DDS; the CPU ratio does not depend on them.\n",
-                    100 * least_share);
-      std::printf("  mean evaluation time: in-process %.2f ms, DDS %.2f ms\n", 1e3 * busy[0] / n, 1e3 * busy[1] / n);
-      if (!difference.empty()) {
-        differ = true;
-        std::printf("  RESULTS DIFFER between in-process and DDS: %s\n", difference.c_str());
-      } else {
-        std::printf("  results bit-identical in all 4 rounds: %zu genomes, %zu values (fitness and metrics) in each\n",
-                    genomes.size(), compared);
-      }
-      std::printf("\n");
-    }
+    if (all || o.part == "efficiency") differ = !RunEfficiency(o, setup, log_dir);
     // Targets are reported, never enforced: a benchmark measures, ctest's smoke run only checks it runs.
     std::printf("load average after: %s (other processes running at the same time skew every figure)\n",
                 LoadAverage().c_str());
@@ -944,9 +980,17 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--genomes", o.genomes, "Genomes per round in part 3")->check(CLI::Range(2, 100000))->capture_default_str();
   app.add_option("--shots", o.shots, "Shots per evaluation in part 3")->check(CLI::Range(1, 100000))->capture_default_str();
+  app.add_option("--efficiency-repetitions", o.efficiency_repetitions, "Repetitions of A B B A per condition in part 3")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  app.add_option("--competing-load", o.competing_load,
+                 "Spinning processes beside part 3's second condition (0: the quiet one only)")
+      ->check(CLI::Range(0, 64))
+      ->capture_default_str();
   app.add_option("--seed", o.seed, "Seed of the random genomes")->capture_default_str();
   app.add_flag("--verbose", o.verbose, "Log the dispatcher's info lines");
   app.add_flag("--echo", o.echo, "Internal: the echo process of the raw DDS measurement")->group("");
+  app.add_flag("--spin", o.spin, "Internal: a spinning process of part 3's competing load")->group("");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -955,6 +999,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (o.echo) return cgnp::RunEcho(o);
+    if (o.spin) return cgnp::RunSpin();
     return cgnp::RunBenchmark(o);
   } catch (const cgnp::InputError& e) {
     std::cerr << "cgnp-dispatch-bench: " << e.what() << "\n";
