@@ -53,6 +53,7 @@ add_library(cgnp_util STATIC
   util/output_error.cc
   util/number_text.cc
   util/child_process.cc
+  task/synthetic_cost.cc
 )
 target_include_directories(cgnp_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(cgnp_util PUBLIC protobuf::libprotobuf Threads::Threads nlohmann_json::nlohmann_json)

@@ -27,7 +27,16 @@
 #       --competing-load N; --help lists them all. Every participant uses
 #       configs/dds/loopback.xml (--dds-config): loopback only.
 #
-#   ./scripts/bench.sh --all                both, with their default settings.
+#   ./scripts/bench.sh --scale [FLAGS]      the scale model, cgnp-scale-bench (coordinator/bench/),
+#                                           about 2 minutes: generation time and worker use
+#                                           over DDS at 1-32 local workers whose evaluations
+#                                           sleep a synthetic log-normal cost, a model fitted
+#                                           on 1-16 and checked on 32, and its predictions
+#                                           at 100, 1,000 and 10,000 workers with and without
+#                                           shot slices. FLAGS: --workers, --fit-up-to,
+#                                           --populations, --cost-ms, --cost-sigma, ...; --help.
+#
+#   ./scripts/bench.sh --all                all three, with their default settings.
 set -euo pipefail
 source "$(dirname "$0")/lib/setup.sh"
 
@@ -35,6 +44,7 @@ build=${CGNP_BUILD_DIR:-$CGNP_ROOT/build}
 mode=sim
 case "${1:-}" in
   --dispatch) mode=dispatch; shift ;;
+  --scale) mode=scale; shift ;;
   --all) mode=all; shift ;;
 esac
 
@@ -43,6 +53,7 @@ cgnp_build "$build"
 case "$mode" in
   sim) exec "$build/bin/cgnp-sim-bench" "$@" ;;
   dispatch) exec "$build/bin/cgnp-dispatch-bench" --dds-config "$CGNP_ROOT/configs/dds/loopback.xml" "$@" ;;
+  scale) exec "$build/bin/cgnp-scale-bench" --dds-config "$CGNP_ROOT/configs/dds/loopback.xml" "$@" ;;
   all)
     if [ $# -gt 0 ]; then
       echo "bench.sh: --all takes no further flags (use --dispatch FLAGS or the simulation flags alone)" >&2
@@ -50,5 +61,7 @@ case "$mode" in
     fi
     "$build/bin/cgnp-sim-bench"
     echo
-    exec "$build/bin/cgnp-dispatch-bench" --dds-config "$CGNP_ROOT/configs/dds/loopback.xml" ;;
+    "$build/bin/cgnp-dispatch-bench" --dds-config "$CGNP_ROOT/configs/dds/loopback.xml"
+    echo
+    exec "$build/bin/cgnp-scale-bench" --dds-config "$CGNP_ROOT/configs/dds/loopback.xml" ;;
 esac

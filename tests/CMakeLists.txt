@@ -14,6 +14,7 @@ add_executable(cgnp_common_tests
   common/fuzzy_fast_path_test.cc
   common/input_checks_test.cc
   common/log_limiter_test.cc
+  common/synthetic_cost_test.cc
 )
 target_link_libraries(cgnp_common_tests PRIVATE cgnp cgnp_test_support PkgConfig::FUZZYLITE GTest::gtest_main GTest::gmock)
 target_compile_definitions(cgnp_common_tests PRIVATE CGNP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

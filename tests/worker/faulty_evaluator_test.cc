@@ -97,6 +97,15 @@ TEST_F(FaultyEvaluatorTest, NoopEvaluationSumsTheGenomeWithoutTheInnerEvaluation
   EXPECT_EQ(nan.error, "the fitness is not a finite number");
 }
 
+TEST_F(FaultyEvaluatorTest, ANoopEvaluationWithASyntheticCostTakesThatLong) {
+  const SyntheticCost cost{30, 0};
+  FaultyEvaluator e = Make({.noop_evaluation = true, .cost = cost});
+  const TaskResult r = Evaluate(e, 3, {0.5, 0.25});
+  EXPECT_EQ(r.fitness, 0.75);
+  EXPECT_GE(r.seconds, SyntheticCostSeconds(3, cost)) << "it sleeps its cost before answering";
+  EXPECT_EQ(inner_->evaluated, 0);
+}
+
 TEST_F(FaultyEvaluatorTest, WrongFitnessLiesByOneOnOkResults) {
   FaultyEvaluator e = Make({.noop_evaluation = true, .wrong_fitness = true});
   EXPECT_EQ(Evaluate(e, 1, {0.5, 0.25}).fitness, 1.75) << "as the worker service test expects";

@@ -167,10 +167,22 @@ void AddServeCommand(CLI::App& app, Command& chosen) {
       ->group("");
   cmd->add_flag("--test-noop-evaluation", faults->noop_evaluation, "Fitness = sum of the genome, no simulation")
       ->group("");
+  cmd->add_option("--test-cost-ms", faults->cost.mean_ms,
+                  "With --test-noop-evaluation: each task sleeps a synthetic cost of this mean (ms)")
+      ->check(CLI::Range(0.0, 600000.0))
+      ->group("");
+  cmd->add_option("--test-cost-sigma", faults->cost.sigma, "The synthetic cost's log-normal spread (0: fixed)")
+      ->check(CLI::Range(0.0, 3.0))
+      ->group("");
   cmd->add_flag("--test-wrong-fitness", faults->wrong_fitness, "Report every fitness + 1")->group("");
   cmd->add_flag("--test-fail-tasks", faults->fail_tasks, "Every task gives an error result")->group("");
   cmd->add_option("--test-fingerprint", options->fingerprint, "Advertise this build fingerprint")->group("");
-  cmd->callback([serve, &chosen] { chosen = [serve] { return RunServe(*serve); }; });
+  cmd->callback([serve, &chosen] {
+    const TestFaults& f = serve->faults;
+    if ((f.cost.mean_ms > 0 || f.cost.sigma > 0) && !f.noop_evaluation)
+      throw CLI::ValidationError("--test-cost-ms, --test-cost-sigma", "only with --test-noop-evaluation");
+    chosen = [serve] { return RunServe(*serve); };
+  });
 }
 
 }  // namespace cgnp

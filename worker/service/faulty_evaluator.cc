@@ -25,6 +25,9 @@ FaultyEvaluator::FaultyEvaluator(std::shared_ptr<TaskEvaluator> inner, TestFault
   if (faults_.crash_after > 0) log_->warn("--test-crash-after {}: will kill itself", faults_.crash_after);
   if (faults_.hang_after > 0) log_->warn("--test-hang-after {}: one evaluation will hang", faults_.hang_after);
   if (faults_.noop_evaluation) log_->warn("--test-noop-evaluation: no simulation, fitness = sum of the genome");
+  if (faults_.cost.mean_ms > 0)
+    log_->warn("--test-cost-ms {} --test-cost-sigma {}: each no-op evaluation sleeps for its synthetic cost",
+               faults_.cost.mean_ms, faults_.cost.sigma);
   if (faults_.wrong_fitness) log_->warn("--test-wrong-fitness: every fitness is off by +1");
 }
 
@@ -40,6 +43,8 @@ void FaultyEvaluator::Received(std::uint64_t received, std::uint64_t task_id) {
 TaskResult FaultyEvaluator::Noop(const Task& task) const {
   const auto start = std::chrono::steady_clock::now();
   TaskResult r;
+  const double cost = SyntheticCostSeconds(task.task_id, faults_.cost);
+  if (cost > 0) std::this_thread::sleep_for(std::chrono::duration<double>(cost));
   r.fitness = std::accumulate(task.genome.begin(), task.genome.end(), 0.0);
   r.ok = std::isfinite(r.fitness);
   if (!r.ok) r.error = "the fitness is not a finite number";

@@ -8,6 +8,7 @@
 #include <spdlog/logger.h>
 
 #include "service/task_evaluator.h"
+#include "task/synthetic_cost.h"
 
 namespace cgnp {
 
@@ -19,6 +20,9 @@ struct TestFaults {
   bool noop_evaluation = false; // --test-noop-evaluation: no simulation; ok, fitness = the sum of the genome
   bool wrong_fitness = false;   // --test-wrong-fitness: every ok result's fitness + 1.0 (a lying worker)
   bool fail_tasks = false;      // --test-fail-tasks: every task gives an error result
+  // --test-cost-ms M --test-cost-sigma S, with --test-noop-evaluation: each task sleeps for
+  // its synthetic cost (task/synthetic_cost.h) before answering, for the scale model.
+  SyntheticCost cost = {};
 
   bool any() const { return crash_after > 0 || hang_after > 0 || noop_evaluation || wrong_fitness || fail_tasks; }
 };
