@@ -178,6 +178,7 @@ struct Measured {
   double cpu_per_task = 0;    // this process, s
   double cpu = 0, wall = 0;   // this process's CPU and the wall clock over all generations, s
   double tasks = 0;           // over all generations
+  double idle_cores = 0;      // this process's CPU between generations, with the workers up
 };
 
 class WorkerProcesses {
@@ -237,9 +238,16 @@ std::vector<Measured> MeasureAt(const Options& o, int n, const TrainingPlan& pla
       throw std::runtime_error(std::to_string(dispatcher.workers_seen()) + " of " + std::to_string(n) +
                                " workers took part within 90 s; logs in " + log_dir);
   }
+  // Between generations: what N workers cost the coordinator with no task (their statuses,
+  // liveliness, discovery's traffic, Cyclone's threads).
+  const double idle_cpu0 = SelfCpuSeconds();
+  const auto idle_start = Clock::now();
+  std::this_thread::sleep_for(o.quick ? 200ms : 2s);
+  const double idle_cores = (SelfCpuSeconds() - idle_cpu0) / Seconds(Clock::now() - idle_start);
   std::vector<Measured> out;
   for (const int p : o.populations) {
     Measured m{n, p};
+    m.idle_cores = idle_cores;
     std::vector<std::pair<double, double>> generations;   // (seconds, makespan)
     double busy = 0, wall = 0;
     const double cpu0 = SelfCpuSeconds();
@@ -262,8 +270,8 @@ std::vector<Measured> MeasureAt(const Options& o, int n, const TrainingPlan& pla
     m.utilisation = busy / (n * wall);
     out.push_back(m);
     std::printf("  %2d workers, population %3d: generation %.3f s (median of %d), makespan of its costs %.3f s, "
-                "utilisation %.1f%%, coordinator CPU %.1f us/task\n",
-                n, p, m.seconds, o.generations, m.makespan, 100 * m.utilisation, 1e6 * m.cpu_per_task);
+                "utilisation %.1f%%, coordinator CPU %.1f us/task (idle: %.4f cores)\n",
+                n, p, m.seconds, o.generations, m.makespan, 100 * m.utilisation, 1e6 * m.cpu_per_task, idle_cores);
     std::fflush(stdout);
   }
   return out;
@@ -275,14 +283,19 @@ std::vector<Measured> MeasureAt(const Options& o, int n, const TrainingPlan& pla
 // `per_task` seconds a task.
 struct CpuFit {
   double idle = 0, per_task = 0;
+  double per_worker = 0;   // cores per worker between generations (slope over the worker counts)
 };
 
 CpuFit FitCpu(const std::vector<Measured>& all) {
   std::vector<std::array<double, 3>> points;
   for (const Measured& m : all) points.push_back({m.wall, m.tasks, m.cpu});
   std::array<double, 3> p{};
-  if (!SolveLeastSquares(points, {false, true, true}, p) || p[1] < 0 || p[2] < 0) return {0, 0};
-  return {p[1], p[2]};
+  CpuFit fit;
+  if (SolveLeastSquares(points, {false, true, true}, p) && p[1] >= 0 && p[2] >= 0) fit = {p[1], p[2]};
+  std::vector<std::array<double, 3>> idle;   // idle cores = a + per_worker N (x2 unused)
+  for (const Measured& m : all) idle.push_back({double(m.workers), 0, m.idle_cores});
+  if (SolveLeastSquares(idle, {true, true, false}, p)) fit.per_worker = std::max(0.0, p[1]);
+  return fit;
 }
 
 // A generation of `costs` cut into K slices each (a slice costs c / K) on `workers`.
@@ -316,7 +329,7 @@ void PrintPredictions(const Options& o, const Fit& fit, const CpuFit& cpu) {
           const double t = SlicedGenerationSeconds(fit, costs, n, candidate);
           if (t < best) best = t, best_k = candidate;
         }
-        const double cores = cpu.idle + static_cast<double>(p) * k * cpu.per_task / cut;
+        const double cores = cpu.idle + cpu.per_worker * n + static_cast<double>(p) * k * cpu.per_task / cut;
         std::printf("  %6.0f ms %10d %7d %9.3f (use %5.1f%%)      %9.3f (K %3d, use %5.1f%%)   %5.2f cores    %9.3f (K %3d)\n",
                     mean_ms, p, n, whole, 100 * work / (n * whole), cut, k, 100 * work / (n * cut), cores, best, best_k);
       }
@@ -377,8 +390,8 @@ int Run(Options o) {
   std::printf("  largest error on the counts not fitted: %.1f%% (target: within 15%%)\n", 100 * worst);
   const CpuFit cpu_fit = FitCpu(all);
   std::printf("  coordinator CPU, fitted over every measurement: %.3f cores while waiting + %.1f us per task "
-              "(the mean per task: %.1f us)\n",
-              cpu_fit.idle, 1e6 * cpu_fit.per_task, 1e6 * cpu);
+              "(the mean per task: %.1f us); between generations %.2e cores per worker\n",
+              cpu_fit.idle, 1e6 * cpu_fit.per_task, 1e6 * cpu, cpu_fit.per_worker);
   PrintPredictions(o, fit, cpu_fit);
   return 0;
 }
