@@ -11,9 +11,9 @@
 //   T(N, P) = b + d P + w N + S(N, tasks)
 //
 // S is the makespan of the generation's own task costs (known: drawn from the task ids)
-// handed out greedily in task order, each to the worker free first: the work and its
-// stragglers. b is the barrier (a generation's fixed cost), d the coordinator's cost per
-// task (sending, receiving, bookkeeping: serial), w the cost per worker (its writer, its
+// handed out as the dispatcher does (in task order into windows of 2 tasks per one-thread
+// worker, refilled as each finishes one): the work and its stragglers. b is the barrier (a
+// generation's fixed cost), d the coordinator's cost per task (sending, receiving, bookkeeping: serial), w the cost per worker (its writer, its
 // status, discovery). b, d, w >= 0 are fitted by least squares on the measured T - S of every N
 // up to --fit-up-to (default 16) and both populations; the figures of larger N are then
 // predicted and compared. Shot slices (coordinator/shot_slicing.h, AutoSlices) turn P tasks
@@ -37,6 +37,7 @@
 #include <iostream>
 #include <numeric>
 #include <queue>
+#include <utility>
 #include <string>
 #include <thread>
 #include <vector>
@@ -70,7 +71,7 @@ struct Options {
   std::vector<int> workers = {1, 2, 4, 8, 16, 32};
   int fit_up_to = 16;
   std::vector<int> populations = {120, 400};   // the thesis preset's: pursuit and rotation, the rest
-  int generations = 3;
+  int generations = 5;
   SyntheticCost cost{20, 0.5};
   std::vector<double> predict_cost_ms = {20, 600};   // the benchmark's, and a 1000-shot keeper's
   std::vector<int> predict_workers = {100, 1000, 10000};
@@ -90,18 +91,47 @@ double SelfCpuSeconds() {
 
 // --- The model ---------------------------------------------------------------------------
 
-// Makespan of `costs` handed out in order, each to the worker free first.
-double GreedyMakespan(const std::vector<double>& costs, int workers) {
-  std::priority_queue<double, std::vector<double>, std::greater<>> free_at;
-  for (int i = 0; i < workers; ++i) free_at.push(0);
+// Makespan of `costs` as DispatchSchedule hands them out: in task order, in passes over the
+// workers, each given at most its share of what is left (ceil(left / workers)) and never more
+// than its `window` (DispatchSchedule::Window) minus what it holds; a worker that finishes a
+// task is given more by the same rule. A task queued behind a slow one waits there: the
+// stragglers.
+double WindowedMakespan(const std::vector<double>& costs, int workers, int window) {
+  const size_t n = costs.size();
+  std::vector<std::vector<size_t>> queue(workers);   // each worker's tasks, in the order it runs them
+  std::vector<size_t> running(workers, 0);           // index into queue[w] of the task it runs
+  size_t next = 0;
+  auto give = [&](int w) {   // one pass's worth for worker w
+    const size_t share = (n - next + workers - 1) / workers;
+    const size_t held = queue[w].size() - running[w];
+    for (size_t k = 0; held + k < static_cast<size_t>(window) && k < share && next < n; ++k) queue[w].push_back(next++);
+  };
+  for (size_t before = n + 1; next < n && next != before;) {   // passes until the windows are full
+    before = next;
+    for (int w = 0; w < workers; ++w) give(w);
+  }
+  // (time a worker finishes its current task, worker)
+  std::priority_queue<std::pair<double, int>, std::vector<std::pair<double, int>>, std::greater<>> finishing;
+  for (int w = 0; w < workers; ++w)
+    if (!queue[w].empty()) finishing.push({costs[queue[w][0]], w});
   double end = 0;
-  for (double c : costs) {
-    const double t = free_at.top() + c;
-    free_at.pop();
-    free_at.push(t);
+  while (!finishing.empty()) {
+    const auto [t, w] = finishing.top();
+    finishing.pop();
     end = std::max(end, t);
+    ++running[w];
+    give(w);
+    if (running[w] < queue[w].size()) finishing.push({t + costs[queue[w][running[w]]], w});
   }
   return end;
+}
+
+// The window of a one-thread worker for tasks of `mean` seconds (DispatchSchedule::Window).
+int WindowFor(double mean) { return std::max(2, static_cast<int>(std::ceil(0.02 / mean))); }
+
+double Makespan(const std::vector<double>& costs, int workers) {
+  const double mean = std::accumulate(costs.begin(), costs.end(), 0.0) / costs.size();
+  return WindowedMakespan(costs, workers, WindowFor(mean));
 }
 
 std::vector<double> Costs(std::uint64_t first_id, int tasks, const SyntheticCost& cost) {
@@ -259,7 +289,7 @@ std::vector<Measured> MeasureAt(const Options& o, int n, const TrainingPlan& pla
       Check(tasks, results);
       for (const TaskResult& r : results) busy += r.seconds;
       wall += seconds;
-      generations.emplace_back(seconds, GreedyMakespan(Costs(tasks.front().task_id, p, o.cost), n));
+      generations.emplace_back(seconds, Makespan(Costs(tasks.front().task_id, p, o.cost), n));
     }
     m.cpu = SelfCpuSeconds() - cpu0;
     m.wall = wall;
@@ -304,7 +334,7 @@ double SlicedGenerationSeconds(const Fit& fit, const std::vector<double>& costs,
   sliced.reserve(costs.size() * k);
   for (double c : costs)
     for (int i = 0; i < k; ++i) sliced.push_back(c / k);
-  return fit.Overhead(static_cast<double>(costs.size()) * k, workers) + GreedyMakespan(sliced, workers);
+  return fit.Overhead(static_cast<double>(costs.size()) * k, workers) + Makespan(sliced, workers);
 }
 
 void PrintPredictions(const Options& o, const Fit& fit, const CpuFit& cpu) {
@@ -319,7 +349,7 @@ void PrintPredictions(const Options& o, const Fit& fit, const CpuFit& cpu) {
       for (const int n : o.predict_workers) {
         const std::vector<double> costs = Costs(1, p, cost);
         const double work = std::accumulate(costs.begin(), costs.end(), 0.0);
-        const double whole = fit.Overhead(p, n) + GreedyMakespan(costs, n);
+        const double whole = fit.Overhead(p, n) + Makespan(costs, n);
         const int k = AutoSlices(n, p, o.sliceable_runs);
         const double cut = SlicedGenerationSeconds(fit, costs, n, k);
         int best_k = 1;
