@@ -1,6 +1,6 @@
 # Training: the optimizers (GA and its operators), hill climbing, the result cache and
 # verifier, dispatch over DDS or to in-process threads, the run's state and its output files
-# (run_outputs/: generations.csv, summary.json, checkpoint.pb), progress.
+# (run_outputs/: run.json, generations.csv, summary.json, checkpoint.pb), progress.
 # No cairo: pictures are reports'.
 add_library(cgnp_training STATIC
   individual.cc
@@ -27,6 +27,7 @@ add_library(cgnp_training STATIC
   run_outputs/summary.cc
   run_outputs/climber_summary.cc
   run_outputs/seeds_file.cc
+  run_outputs/run_identity.cc
   run_state.cc
   trainer.cc
   console_progress.cc

@@ -28,6 +28,8 @@ class DdsTraining : public ProgressSink {
   // The dispatcher, behind a ResultVerifier when dispatch.verify_fraction > 0.
   Evaluator& evaluator() { return verifier_ ? static_cast<Evaluator&>(*verifier_) : *dispatcher_; }
   void Report(const dds::Progress& progress) override;
+  // The id the run publishes under (cgnp_run, cgnp_progress), from the start.
+  const std::string& run_id() const { return dispatcher_->run_id(); }
 
  private:
   // Publishes a generation's record (ga or hill_climbing) on cgnp_generation too.

@@ -19,6 +19,7 @@
 #include "dds_training.h"
 #include "in_process_evaluator.h"
 #include "local_workers.h"
+#include "run_outputs/run_identity.h"
 #include "trainer.h"
 #include "seeded_training.h"
 #include "shot_slicing.h"
@@ -26,6 +27,7 @@
 #include "training_config.h"
 #include "util/input_error.h"
 #include "util/output_error.h"
+#include "util/text_file.h"
 #include "util/thread_pool.h"
 
 namespace cgnp {
@@ -116,6 +118,15 @@ int OutputFailed(Trainer& trainer, SpaceReserve& reserve, const TrainOptions& op
   return 3;
 }
 
+// run.json: what the run is, for readers of the folder while it trains (run_identity.h).
+void WriteIdentity(const TrainingPlan& plan, const std::string& run_id, const std::string& out) {
+  WriteRunIdentity(JoinPath(out, kRunIdentityFile), RunIdentity{.run_id = run_id,
+                                                               .name = plan.config.name(),
+                                                               .config_path = plan.config_path,
+                                                               .preset = plan.preset,
+                                                               .config_content_hash = plan.config_content_hash});
+}
+
 }  // namespace
 
 int RunTrain(const TrainOptions& options) {
@@ -164,6 +175,7 @@ int RunTrain(const TrainOptions& options) {
     spdlog::info("shot slices: {}", slices == 0 ? std::string("auto") : std::to_string(slices) + " per evaluation");
   Trainer trainer(plan, slicing, options.out, progress);
   try {
+    WriteIdentity(plan, dds ? dds->run_id() : "", options.out);   // before generation 0
     const TrainingOutcome outcome = trainer.Run(options.resume);
     spdlog::info("done: best fitness {:.17g} (GA {:.17g}, hill climbing {:.17g}, local maximum {}), {} evaluations",
                  outcome.best_fitness, outcome.ga_best_fitness, outcome.hc_best_fitness,

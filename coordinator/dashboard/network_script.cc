@@ -159,14 +159,15 @@ function highlightNodes(frame) {
   }
 }
 
-// A folder run under way has gen0_best, then ga_best, then best: until it has its best (or
-// any network, for a run before generation 0 ends) the graph is fetched again now and then.
+// A run under way (a folder run, or a live run drawn from its folder's files) has gen0_best,
+// then ga_best, then best: until it has its best (or any network, for a run before
+// generation 0 ends) the graph is fetched again now and then.
 const kNetworkPollMs = 10000;
 
 async function loadNetwork() {
   const message = document.getElementById('network-message');
   const id = query.get('id') ?? '';
-  const again = () => { if (id.startsWith('folder/') && !query.get('network')) setTimeout(loadNetwork, kNetworkPollMs); };
+  const again = () => { if (!query.get('network')) setTimeout(loadNetwork, kNetworkPollMs); };
   try {
     const params = {id};
     if (query.get('network')) params.network = query.get('network');

@@ -52,7 +52,7 @@ json Evaluated(const DashboardView& view, const EvaluateRequest& ask) {
   const std::uint64_t seed = ask.seed.value_or(trained.evaluation_seed);
   return {{"id", ask.id}, {"file", file}, {"where", kWhere},
           {"scenario", FindScenarioType(scenario.kind_case())->name}, {"shots", shots}, {"seed", seed},
-          {"scenario_text", ToTextProto(scenario)}, {"config_unchanged", ConfigUnchanged(*run.summary)},
+          {"scenario_text", ToTextProto(scenario)}, {"config_unchanged", ConfigUnchanged(run)},
           {"original", EvaluationToJson(Evaluate(original.get(), scenario, seed))},
           {"edited", EvaluationToJson(Evaluate(edited.get(), scenario, seed))},
           {"edited_text", NetworkToText(edited_proto)}};

@@ -32,7 +32,8 @@ constexpr std::string_view kRunsBody = R"html(<body data-page="runs">
 </html>
 )html";
 
-constexpr std::string_view kRunBody = R"html(<body data-page="run">
+// data-eval: "on" when POST /api/evaluate is allowed (--allow-eval); try.js shows its form then only.
+constexpr std::string_view kRunBody = R"html(<body data-page="run" data-eval="__EVAL__">
 <header><a id="back" href="/">&larr; runs</a><h1 id="title">run</h1><span id="status" class="muted"></span></header>
 <main>
 <dl id="fields"></dl>
@@ -220,7 +221,12 @@ std::string Fill(std::string_view body, const std::string& asset_query) {
 }  // namespace
 
 std::string RunsPage(const std::string& asset_query) { return Fill(kRunsBody, asset_query); }
-std::string RunPage(const std::string& asset_query) { return Fill(kRunBody, asset_query); }
+std::string RunPage(const std::string& asset_query, bool allow_eval) {
+  std::string page = Fill(kRunBody, asset_query);
+  const std::string mark = "__EVAL__";
+  page.replace(page.find(mark), mark.size(), allow_eval ? "on" : "off");
+  return page;
+}
 std::string_view StyleSheet() { return kStyle; }
 
 }  // namespace cgnp

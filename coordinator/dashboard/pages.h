@@ -12,8 +12,10 @@ namespace cgnp {
 
 // The runs page (/) and a run's page (/run?id=ID). `asset_query` is appended to the URLs of
 // app.js and style.css: "?token=T" when the dashboard has a token, so that they load too.
+// `allow_eval` (--allow-eval) shows the run page's "Try a change" form, which is hidden
+// otherwise: its POST would only answer 403.
 std::string RunsPage(const std::string& asset_query);
-std::string RunPage(const std::string& asset_query);
+std::string RunPage(const std::string& asset_query, bool allow_eval);
 
 std::string_view AppScript();       // /app.js (app_script.cc)
 std::string_view NetworkScript();   // /network.js: the run page's network graph (network_script.cc)

@@ -27,7 +27,7 @@ HttpResponse AnswerDashboard(const HttpRequest& request, const std::function<Das
   if (path == "/api/evaluate" || request.method == "POST")
     return JsonError(405, path + ": " + (request.method == "POST" ? "GET only" : "POST only, with a JSON body"));
   if (path == "/") return {200, kHtml, RunsPage(asset_query)};
-  if (path == "/run") return {200, kHtml, RunPage(asset_query)};
+  if (path == "/run") return {200, kHtml, RunPage(asset_query, one_off != nullptr)};
   if (path == "/app.js") return {200, kScript, std::string(AppScript())};
   if (path == "/network.js") return {200, kScript, std::string(NetworkScript())};
   if (path == "/replay.js") return {200, kScript, std::string(ReplayScript())};

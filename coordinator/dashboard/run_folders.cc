@@ -19,7 +19,7 @@ bool IsFile(const fs::path& path) {
 // temporary file and a rename): its size or its time.
 std::string Stamp(const fs::path& dir) {
   std::string stamp;
-  for (const char* file : {kSummaryFile, kGenerationsFile, kCheckpointFile}) {
+  for (const char* file : {kSummaryFile, kGenerationsFile, kCheckpointFile, kRunIdentityFile}) {
     std::error_code error;
     const auto size = fs::file_size(dir / file, error);
     const auto time = fs::last_write_time(dir / file, error);
@@ -38,7 +38,9 @@ void ReadCheckpointInto(FolderRun& run, const fs::path& path, bool take_rows) {
 
 }  // namespace
 
-bool IsRunFolder(const fs::path& dir) { return IsFile(dir / kSummaryFile) || IsFile(dir / kCheckpointFile); }
+bool IsRunFolder(const fs::path& dir) {
+  return IsFile(dir / kSummaryFile) || IsFile(dir / kCheckpointFile) || IsFile(dir / kRunIdentityFile);
+}
 
 FolderRun ReadRunFolder(const std::string& name, const fs::path& dir) {
   FolderRun run;
@@ -51,6 +53,7 @@ FolderRun ReadRunFolder(const std::string& name, const fs::path& dir) {
     // A finished run's checkpoint adds nothing its summary and generations.csv do not say.
     if ((!run.summary || !have_csv) && IsFile(dir / kCheckpointFile))
       ReadCheckpointInto(run, dir / kCheckpointFile, !have_csv);
+    if (IsFile(dir / kRunIdentityFile)) run.identity = ReadRunIdentity((dir / kRunIdentityFile).string());
   } catch (const InputError& e) {
     run.error = e.what();
   }

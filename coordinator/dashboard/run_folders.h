@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "run_outputs/generations_csv.h"
+#include "run_outputs/run_identity.h"
 #include "run_outputs/summary.h"
 
 namespace cgnp {
@@ -21,6 +22,7 @@ struct FolderRun {
   std::string name = {};                    // the folder relative to --runs; --runs's own name for itself
   std::string dir = {};
   std::optional<RunSummary> summary = {};   // once the run ended
+  std::optional<RunIdentity> identity = {}; // run.json: its DDS run id and config, from its start
   std::vector<GenerationRow> rows = {};     // generations.csv, else the checkpoint's rows
   // From the checkpoint, for a run without a summary.
   std::string checkpoint_phase = {};        // "ga" or "hill_climbing"
@@ -29,7 +31,7 @@ struct FolderRun {
   std::string error = {};                   // why a file could not be read: shown, never fatal
 };
 
-// Whether `dir` holds a run: a summary.json or a checkpoint.pb.
+// Whether `dir` holds a run: a summary.json, a checkpoint.pb or a run.json.
 bool IsRunFolder(const std::filesystem::path& dir);
 
 // Reads the run in `dir`, named `name`. A file that cannot be read (half a run, another

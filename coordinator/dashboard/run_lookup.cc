@@ -4,6 +4,7 @@
 
 #include "cgnp/network_io.h"
 #include "run_outputs/network_files.h"
+#include "run_outputs/run_identity.h"
 #include "util/hash.h"
 #include "util/text_file.h"
 
@@ -12,11 +13,34 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr char kFolderPrefix[] = "folder/";
-
 bool IsFile(const fs::path& path) {
   std::error_code error;
   return fs::is_regular_file(path, error);
+}
+
+// The folder whose run.json names live run `id` ("dds/<run id>"); the first, by name, should
+// a copied folder name it too.
+const FolderRun& LiveRunFolder(const DashboardView& view, const std::string& id) {
+  const std::string run_id = id.substr(sizeof kDdsPrefix - 1);
+  for (const FolderRun& run : view.folders)
+    if (!run_id.empty() && run.identity && run.identity->run_id == run_id) return run;
+  throw Refusal{409, id + ": no folder below --runs has this run's run.json, and a live run's networks are not on "
+                          "the DDS domain: start the dashboard with --runs at the run's output folder (or one above it)"};
+}
+
+// What the run trains: summary.json's config once the run ended, else run.json's (written
+// when it starts, so a run still training has it).
+struct TrainedConfig {
+  std::string path, preset, content_hash;
+};
+
+TrainedConfig ConfigOfRun(const FolderRun& run) {
+  if (run.summary && !run.summary->config_path.empty())
+    return {run.summary->config_path, run.summary->preset.value_or(""), run.summary->config_content_hash};
+  if (run.identity) return {run.identity->config_path, run.identity->preset, run.identity->config_content_hash};
+  if (run.summary) throw Refusal{409, run.name + ": summary.json names no config_path (written before schema 1)"};
+  throw Refusal{409, run.name + ": neither summary.json nor " + kRunIdentityFile + " (a coordinator older than " +
+                         kRunIdentityFile + " writes the config it trains only when the run ends)"};
 }
 
 }  // namespace
@@ -31,9 +55,7 @@ std::string QueryParam(const HttpRequest& request, const std::string& key) {
 }
 
 const FolderRun& FindFolderRun(const DashboardView& view, const std::string& id) {
-  if (id.rfind("dds/", 0) == 0)
-    throw Refusal{409, id + ": a live run's networks are not on the DDS domain; its folder's row (folder/...) "
-                            "draws them once its coordinator writes them"};
+  if (id.rfind(kDdsPrefix, 0) == 0) return LiveRunFolder(view, id);
   if (id.rfind(kFolderPrefix, 0) == 0) {
     const std::string name = id.substr(sizeof kFolderPrefix - 1);
     for (const FolderRun& run : view.folders)
@@ -79,20 +101,17 @@ std::uint64_t WholeNumber(const std::string& key, const std::string& text, std::
 }
 
 TrainingScenario RunScenario(const FolderRun& run) {
-  if (!run.summary)
-    throw Refusal{409, run.name + ": no summary.json yet, so the config it trains (and its scenario) is not known "
-                                  "until the run ends"};
-  if (run.summary->config_path.empty())
-    throw Refusal{409, run.name + ": summary.json names no config_path (written before schema 1)"};
+  const TrainedConfig config = ConfigOfRun(run);
   try {
-    return LoadTrainingScenario(run.summary->config_path, run.summary->preset.value_or(""));
+    return LoadTrainingScenario(config.path, config.preset);
   } catch (const InputError& e) {
     throw Refusal{422, e.what()};
   }
 }
 
-bool ConfigUnchanged(const RunSummary& summary) {
-  return summary.config_content_hash.empty() || Hex64(Fnv1a64(ReadFile(summary.config_path))) == summary.config_content_hash;
+bool ConfigUnchanged(const FolderRun& run) {
+  const TrainedConfig config = ConfigOfRun(run);
+  return config.content_hash.empty() || Hex64(Fnv1a64(ReadFile(config.path))) == config.content_hash;
 }
 
 }  // namespace cgnp

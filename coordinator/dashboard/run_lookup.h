@@ -31,8 +31,9 @@ HttpResponse JsonError(int status, const std::string& message);
 // The value of query parameter `key`, "" when absent.
 std::string QueryParam(const HttpRequest& request, const std::string& key);
 
-// The folder run `id` names ("folder/<name>"): 409 for a live run (its networks are not on
-// the domain), 404 for no such run.
+// The folder run `id` names: "folder/<name>", or "dds/<run id>", the live run's own folder,
+// whose run.json names that run id (409 when no folder below --runs has it: a live run's
+// networks are not on the domain); 404 for no such run.
 const FolderRun& FindFolderRun(const DashboardView& view, const std::string& id);
 
 // The network files of the run's folder, best first: best, ga_best, gen0_best.
@@ -48,12 +49,15 @@ std::unique_ptr<Network> LoadRunNetwork(const FolderRun& run, const std::string&
 // A whole decimal number in [0, max] given as parameter `key`; 400 naming it otherwise.
 std::uint64_t WholeNumber(const std::string& key, const std::string& text, std::uint64_t max);
 
-// The scenario and evaluation seed the run trained on (summary.json's config and preset):
-// 409 before summary.json (or without config_path), 422 when the config does not load.
+// The scenario and evaluation seed the run trains on (the config and preset of its
+// summary.json, else of its run.json, so a run still training has them): 409 for a folder
+// with neither (or a summary without config_path and no run.json), 422 when the config does
+// not load.
 TrainingScenario RunScenario(const FolderRun& run);
 
-// Whether the config file still has the bytes the run was trained with.
-bool ConfigUnchanged(const RunSummary& summary);
+// Whether the config file still has the bytes the run was trained with (RunScenario's
+// config; the same 409).
+bool ConfigUnchanged(const FolderRun& run);
 
 // `answer()` as a 200 JSON answer; a Refusal as its error, an InputError as a 400.
 template <typename Answer>

@@ -33,7 +33,7 @@ HttpResponse ReplayAnswer(const DashboardView& view, const HttpRequest& request)
     const std::uint64_t evaluation_seed = seed.empty() ? trained.evaluation_seed : WholeNumber("seed", seed, UINT64_MAX);
     json answer = Replay(*network, trained.scenario, evaluation_seed, index);
     answer.update({{"id", id}, {"file", file}, {"scenario_text", ToTextProto(trained.scenario)},
-                   {"config_unchanged", ConfigUnchanged(*run.summary)}});
+                   {"config_unchanged", ConfigUnchanged(run)}});
     return answer;
   });
 }

@@ -10,9 +10,6 @@ namespace {
 
 using nlohmann::json;
 
-constexpr char kFolderPrefix[] = "folder/";
-constexpr char kDdsPrefix[] = "dds/";
-
 bool IsSeedFolder(const std::filesystem::path& dir) { return dir.filename().string().rfind("seed_", 0) == 0; }
 
 // A run without a summary has no config name on disk: its folder says which stage it is,
@@ -38,8 +35,10 @@ void AddSummary(json& row, const FolderRun& run, const RunSummary& s) {
   if (s.done() && !run.rows.empty()) row["generations"] = run.rows.back().generation - s.hc_rounds;
 }
 
+// run.json names the stage from the run's start; before its first checkpoint it has no phase.
 void AddCheckpoint(json& row, const FolderRun& run) {
-  row.update({{"stage", StageOfFolder(run)}, {"status", "unfinished"}, {"phase", run.checkpoint_phase},
+  row.update({{"stage", run.identity ? run.identity->name : StageOfFolder(run)}, {"status", "unfinished"},
+              {"phase", run.checkpoint_phase.empty() ? json(nullptr) : json(run.checkpoint_phase)},
               {"elapsed_s", run.checkpoint_seconds}});
   if (run.checkpoint_phase == "hill_climbing") row["generations"] = run.checkpoint_generation;
   if (run.rows.empty()) return;

@@ -19,6 +19,8 @@ namespace cgnp {
 // below --runs and the live runs on the DDS domain. Plain functions of their inputs, so
 // they are tested without files or DDS. A run's id says where it comes from:
 // "folder/<name>" or "dds/<run id>".
+inline constexpr char kFolderPrefix[] = "folder/";
+inline constexpr char kDdsPrefix[] = "dds/";
 //
 // A row, the same keys for both sources (null where a source does not know):
 //   id, source ("folder", "dds"), name, stage (the config's name), phase, generation

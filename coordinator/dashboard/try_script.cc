@@ -148,8 +148,10 @@ function chooseNode(path) {
   return true;
 }
 
-// Called by network.js whenever it shows a level.
+// Called by network.js whenever it shows a level. Without --allow-eval (the body's
+// data-eval) the form stays hidden: the dashboard would refuse what it sends.
 function onLevelShown() {
+  if (document.body.dataset.eval !== 'on') return;
   document.getElementById('try').hidden = false;
   fillChooser();
   if (!trial.fromQuery) { trial.fromQuery = true; applyQuery(); }

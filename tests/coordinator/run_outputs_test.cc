@@ -6,6 +6,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <sstream>
 
@@ -19,6 +20,7 @@
 #include "in_process_evaluator.h"
 #include "run_outputs/checkpoint_file.h"
 #include "run_outputs/generations_csv.h"
+#include "run_outputs/run_identity.h"
 #include "run_outputs/summary.h"
 #include "run_state.h"
 #include "trainer.h"
@@ -160,6 +162,49 @@ TEST(SummaryTest, AnOldSummaryReadsWithoutTheNewFieldsAndANewerOneIsRefused) {
   EXPECT_THROW(ParseSummary(R"({"schema_version": 99, "status": "done"})", "s"), InputError);
   EXPECT_THROW(ParseSummary(R"({"status": 3})", "s"), InputError);
   EXPECT_THROW(ParseSummary("[1]", "s"), InputError);
+}
+
+TEST(RunIdentityTest, ReadsBackAsWritten) {
+  TempDir dir;
+  const std::string path = (dir.path() / kRunIdentityFile).string();
+  const RunIdentity written{.run_id = "keeper-0123abcd", .name = "keeper", .config_path = "/c/keeper.textproto",
+                            .preset = "tiny", .config_content_hash = "00ff00ff00ff00ff"};
+  WriteRunIdentity(path, written);
+  EXPECT_EQ(ReadRunIdentity(path).schema_version, kRunIdentitySchemaVersion);
+  EXPECT_EQ(ReadRunIdentity(path), written) << ReadFile(path);
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1) << "no temporary left";
+  // An --in-process run has no run id, and a config without a preset none.
+  WriteRunIdentity(path, RunIdentity{.config_path = "/c/smoke.textproto"});
+  EXPECT_EQ(ReadRunIdentity(path).run_id, "");
+  EXPECT_EQ(ReadRunIdentity(path).preset, "");
+}
+
+// The error of ParseRunIdentity(text, "here/run.json"), "" when it reads.
+std::string RunIdentityError(const std::string& text) {
+  try {
+    ParseRunIdentity(text, "here/run.json");
+    return "";
+  } catch (const InputError& e) {
+    return e.what();
+  }
+}
+
+TEST(RunIdentityTest, RefusesWhatIsNotOneNamingTheFileAndWhy) {
+  const std::string good = R"("run_id": "r", "name": "n", "config_path": "/c", "preset": "", "config_content_hash": "h")";
+  EXPECT_EQ(RunIdentityError(R"({"schema_version": 1, )" + good + "}"), "");
+  EXPECT_NE(RunIdentityError("not json").find("here/run.json: not a JSON object"), std::string::npos);
+  EXPECT_NE(RunIdentityError("[1]").find("here/run.json: not a JSON object"), std::string::npos);
+  EXPECT_NE(RunIdentityError(R"({"schema_version": 2, )" + good + "}").find("schema_version 2 is newer"),
+            std::string::npos);
+  EXPECT_NE(RunIdentityError("{" + good + "}").find("schema_version"), std::string::npos) << "a key missing";
+  EXPECT_NE(RunIdentityError(R"({"schema_version": 1, "run_id": 7, "name": "n", "config_path": "/c", "preset": "",
+                                 "config_content_hash": "h"})").find("here/run.json"),
+            std::string::npos) << "a key of the wrong type";
+  EXPECT_NE(RunIdentityError(R"({"schema_version": 1, "run_id": "r", "name": "n", "config_path": "", "preset": "",
+                                 "config_content_hash": "h"})").find("\"config_path\" is empty"),
+            std::string::npos);
+  TempDir dir;
+  EXPECT_THROW(ReadRunIdentity((dir.path() / kRunIdentityFile).string()), InputError) << "a missing file";
 }
 
 // Decoding the old checkpoint and encoding it again gives it back, field for field (not byte

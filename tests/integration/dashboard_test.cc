@@ -5,8 +5,9 @@
 // render in a headless browser that can reach loopback only: the runs table, the seeds of a
 // stage overlaid, and a live run seen by a dashboard started after its 5th generation, whose
 // history a rogue participant forges: the whole curve from generation 0, equal to the run's
-// own rows, gaining points; both workers, then one once the other is killed; the run lost
-// once its coordinator is killed.
+// own rows, gaining points; its current best network drawn and a shot replayed while it
+// trains (from the folder its run.json names); both workers, then one once the other is
+// killed; the run lost once its coordinator is killed.
 #include <unistd.h>
 
 #include <gtest/gtest.h>
@@ -418,6 +419,7 @@ TEST_F(DashboardTest, TheBestNetworkIsDrawnAndAReplayEndsAsTheEvaluationScoresTh
   EXPECT_EQ(Attribute(field, "data-frame"), std::to_string(replay["frames"].size() - 1)) << "played to its end";
   EXPECT_EQ(Attribute(field, "data-outcome"), expected);
   EXPECT_EQ(Occurrences(network, "acted"), 1) << "the node that acted last, marked";
+  EXPECT_NE(Tag(page, "try").find(" hidden"), std::string::npos) << "no \"Try a change\" without --allow-eval";
 
   // A nested network's level, as a click on its node opens it (?graph= opens it at once).
   std::size_t nested = 0;
@@ -560,10 +562,23 @@ TEST_F(DashboardTest, ALateDashboardDrawsTheWholeForgedRunAndSeesWorkersAndTheCo
   ASSERT_EQ(live["workers"].size(), 2u) << live["workers"].dump();
   EXPECT_EQ(live["run"]["status"], "running");
 
-  const std::string url = "http://127.0.0.1:" + std::to_string(port_) + "/run?id=" + QueryValue(id);
+  // Its network and a replay while it trains, from the folder its run.json names.
+  const json network = GetJson("/api/network?id=" + QueryValue(id));
+  ASSERT_FALSE(network.is_null()) << Get("/api/network?id=" + QueryValue(id))->body;
+  EXPECT_EQ(network["file"], "gen0_best.textproto");
+  const json replay = GetJson("/api/replay?id=" + QueryValue(id) + "&shot=1");
+  ASSERT_FALSE(replay.is_null()) << Get("/api/replay?id=" + QueryValue(id) + "&shot=1")->body;
+  EXPECT_GT(replay["frames"].size(), 0u);
+  EXPECT_FALSE(std::filesystem::exists(out + "/summary.json")) << "the run is still training";
+
+  const std::string url = "http://127.0.0.1:" + std::to_string(port_) + "/run?id=" + QueryValue(id) + "&shot=1";
   int drawn = static_cast<int>(live["curve"].size());
   if (browser) {
     const std::string first = RenderedPage(dir_, url, "render_1");
+    EXPECT_EQ(Attribute(Tag(first, "network"), "data-total"), std::to_string(network["graph"]["node_count"].get<int>()))
+        << TextOf(first, "network-message");
+    EXPECT_EQ(Attribute(Tag(first, "field"), "data-frames"), std::to_string(replay["frames"].size()))
+        << TextOf(first, "replay-message");
     const std::string curve = Tag(first, "curve");
     EXPECT_EQ(Attribute(curve, "data-first"), "0") << curve;
     drawn = std::stoi("0" + Attribute(curve, "data-count"));

@@ -6,6 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
+#include <thread>
+
 #include "cgnp/network_io.h"
 #include "command_runner.h"
 #include "finished_keeper_run.h"
@@ -100,7 +104,41 @@ TEST_F(OneOffEvaluationTest, IsOffWithoutAllowEvalAndAPostOnly) {
   EXPECT_NE(json::parse(off.body)["error"].get<std::string>().find("--allow-eval"), std::string::npos);
   EXPECT_EQ(AnswerDashboard({"/api/evaluate", {}, "POST", body}, view, "", &evaluations_).status, 200);
   EXPECT_EQ(AnswerDashboard({"/api/evaluate", {}}, view, "", &evaluations_).status, 405);
+  // The run page shows its form only when evaluations are on (try.js reads data-eval).
+  const std::string off_page = AnswerDashboard({"/run", {{"id", "folder/keeper"}}}, view, "").body;
+  const std::string on_page = AnswerDashboard({"/run", {{"id", "folder/keeper"}}}, view, "", &evaluations_).body;
+  EXPECT_NE(off_page.find("<body data-page=\"run\" data-eval=\"off\">"), std::string::npos);
+  EXPECT_NE(on_page.find("<body data-page=\"run\" data-eval=\"on\">"), std::string::npos);
   EXPECT_EQ(AnswerDashboard({"/api/runs", {}, "POST", "{}"}, view, "", &evaluations_).status, 405);
+}
+
+// One at a time: a POST while another evaluates is refused with 429, not queued. A request
+// that is not one answers 400 once it holds the evaluation (the lock is taken first), so
+// asking with one until the slow evaluation ends sees 429 while it runs.
+TEST_F(OneOffEvaluationTest, ASecondEvaluationWhileOneRunsIsRefusedWith429) {
+  std::atomic<bool> done{false};
+  HttpResponse slow;
+  std::thread first([&] {
+    slow = Post(R"({"id": "folder/keeper", "shots": 400, "edits": [{"node": "nodes[1]", "compare": 120}]})");
+    done = true;
+  });
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));   // the first takes the lock first
+  int status = 0;
+  std::string busy;
+  while (!done) {
+    const HttpResponse r = Post("not json");
+    status = r.status;
+    if (status == 429) {
+      busy = json::parse(r.body).value("error", "");
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  first.join();
+  EXPECT_EQ(slow.status, 200) << slow.body;
+  EXPECT_EQ(status, 429) << "no request was refused while the evaluation ran";
+  EXPECT_NE(busy.find("another one-off evaluation is running"), std::string::npos) << busy;
+  EXPECT_EQ(Post("not json").status, 400) << "free again once it ended";
 }
 
 }  // namespace

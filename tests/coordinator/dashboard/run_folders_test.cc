@@ -90,6 +90,27 @@ TEST(RunFoldersTest, ABrokenFileIsShownNotFatal) {
   EXPECT_TRUE(runs[1].error.empty());
 }
 
+// A run that just started has run.json only; a resumed run writes it again, with its new
+// run id, and the scan reads it again.
+TEST(RunFoldersTest, ARunJsonAloneIsARunAndANewOneIsReadAgain) {
+  TempDir root;
+  fs::create_directories(root.path() / "starting");
+  const std::string path = (root.path() / "starting" / kRunIdentityFile).string();
+  WriteRunIdentity(path, RunIdentity{.run_id = "keeper-1", .name = "keeper", .config_path = "/c"});
+  RunFolders folders(root.path());
+  std::vector<FolderRun> runs = folders.Scan();
+  ASSERT_EQ(runs.size(), 1u);
+  ASSERT_TRUE(runs[0].identity) << runs[0].error;
+  EXPECT_EQ(runs[0].identity->run_id, "keeper-1");
+  WriteRunIdentity(path, RunIdentity{.run_id = "keeper-22", .name = "keeper", .config_path = "/c"});
+  runs = folders.Scan();
+  ASSERT_TRUE(runs[0].identity);
+  EXPECT_EQ(runs[0].identity->run_id, "keeper-22");
+  root.File("starting/run.json", "{}");
+  runs = folders.Scan();
+  EXPECT_NE(runs[0].error.find("run.json"), std::string::npos) << "a broken run.json is shown, not fatal";
+}
+
 TEST(RunFoldersTest, AMissingRootHasNoRuns) {
   TempDir root;
   EXPECT_TRUE(RunFolders(root.path() / "nothing").Scan().empty());

@@ -1,5 +1,6 @@
-// NetworkAnswer and ReplayAnswer: a run folder's networks drawn and replayed, and every bad
-// request a JSON error with its status, never a crash.
+// NetworkAnswer and ReplayAnswer: a run folder's networks drawn and replayed, a live run's
+// from the folder whose run.json names it, while it trains, and every bad request a JSON
+// error with its status, never a crash.
 #include "dashboard/run_networks.h"
 
 #include <filesystem>
@@ -9,6 +10,8 @@
 #include "command_runner.h"
 #include "finished_keeper_run.h"
 #include "run_outputs/network_files.h"
+#include "run_outputs/run_identity.h"
+#include "util/hash.h"
 #include "util/text_file.h"
 
 namespace cgnp {
@@ -86,6 +89,60 @@ TEST_F(RunNetworksTest, RefusesBadRequestsWithAJsonErrorAndItsStatus) {
             std::string::npos);
   fs::copy_file(Source("tests/data/golden/keeper/best.textproto"), dir_ / "underway/best.textproto");
   EXPECT_NE(Refused("/api/replay", {{"id", "folder/underway"}}, 409).find("summary.json"), std::string::npos);
+}
+
+// A keeper run still training, as ReadRunFolder reads its files: run.json (live run
+// keeper-0123abcd, the keeper stage's config at the tiny preset) and gen0_best (the pinned
+// best network), no summary.json yet.
+FolderRun TrainingKeeperRun(const fs::path& dir) {
+  fs::create_directories(dir);
+  const std::string config = Source("configs/stages/keeper.textproto");
+  WriteRunIdentity((dir / kRunIdentityFile).string(),
+                   RunIdentity{.run_id = "keeper-0123abcd", .name = "keeper", .config_path = config, .preset = "tiny",
+                               .config_content_hash = Hex64(Fnv1a64(ReadFile(config)))});
+  fs::copy_file(Source("tests/data/golden/keeper/best.textproto"), dir / kGen0BestNetworkFile);
+  return ReadRunFolder("training", dir);
+}
+
+TEST_F(RunNetworksTest, ALiveRunIsDrawnAndReplayedWhileItTrainsFromTheFolderItsRunJsonNames) {
+  view_.folders.push_back(TrainingKeeperRun(dir_ / "training"));
+  ASSERT_EQ(view_.folders.back().error, "");
+  ASSERT_FALSE(view_.folders.back().summary);
+  const HttpResponse network = Ask("/api/network", {{"id", "dds/keeper-0123abcd"}});
+  ASSERT_EQ(network.status, 200) << network.body;
+  EXPECT_EQ(json::parse(network.body)["file"], kGen0BestNetworkFile);
+  EXPECT_EQ(json::parse(network.body)["id"], "dds/keeper-0123abcd");
+
+  // The same network in the same scenario as the finished run's: the same replay, frame for
+  // frame, by its live id and by its folder's.
+  const json finished = json::parse(Ask("/api/replay", {{"id", "folder/keeper"}, {"shot", "2"}}).body);
+  for (const char* id : {"dds/keeper-0123abcd", "folder/training"}) {
+    const HttpResponse replay = Ask("/api/replay", {{"id", id}, {"shot", "2"}});
+    ASSERT_EQ(replay.status, 200) << id << ": " << replay.body;
+    const json r = json::parse(replay.body);
+    EXPECT_EQ(r["file"], kGen0BestNetworkFile);
+    EXPECT_EQ(r["seed"], 3) << "the training's evaluation seed, from run.json's config";
+    EXPECT_TRUE(r["config_unchanged"].get<bool>());
+    EXPECT_EQ(r["scenario_text"], finished["scenario_text"]);
+    EXPECT_EQ(r["outcome"], finished["outcome"]);
+    EXPECT_EQ(r["frames"], finished["frames"]) << id;
+  }
+}
+
+TEST_F(RunNetworksTest, ALiveRunWithoutAFolderIsRefusedSayingToPassItWithRuns) {
+  view_.folders.push_back(TrainingKeeperRun(dir_ / "training"));
+  for (const char* path : {"/api/network", "/api/replay"}) {
+    const std::string error = Refused(path, {{"id", "dds/keeper-ffffffff"}}, 409);
+    EXPECT_NE(error.find("--runs"), std::string::npos) << error;
+    EXPECT_NE(error.find("dds/keeper-ffffffff"), std::string::npos) << error;
+  }
+  Refused("/api/network", {{"id", "dds/"}}, 409);
+  // An --in-process run's run.json has no run id: no live id finds it.
+  WriteRunIdentity((dir_.path() / "training" / kRunIdentityFile).string(),
+                   RunIdentity{.config_path = Source("configs/stages/keeper.textproto"), .preset = "tiny"});
+  view_.folders.back() = ReadRunFolder("training", dir_ / "training");
+  Refused("/api/network", {{"id", "dds/"}}, 409);
+  EXPECT_EQ(Ask("/api/replay", {{"id", "folder/training"}}).status, 200) << "its folder's replay all the same";
 }
 
 }  // namespace

@@ -69,6 +69,16 @@ TEST(RunsJsonTest, AFolderUnderWayShowsItsCheckpointAndItsStageFromTheFolder) {
   EXPECT_EQ(row["elapsed_s"], 4);
 }
 
+TEST(RunsJsonTest, AFolderThatJustStartedShowsItsStageFromItsRunJson) {
+  const FolderRun run{.name = "tiny/keeper", .dir = "/runs/tiny/keeper",
+                      .identity = RunIdentity{.run_id = "keeper-1", .name = "the keeper"}};
+  const json row = RunsJson({{run}, {}, nullptr})["runs"][0];
+  EXPECT_EQ(row["stage"], "the keeper");
+  EXPECT_EQ(row["status"], "unfinished");
+  EXPECT_TRUE(row["phase"].is_null()) << "no checkpoint yet";
+  EXPECT_TRUE(row["generation"].is_null());
+}
+
 TEST(RunsJsonTest, AnUnreadableFolderSaysWhy) {
   FolderRun run;
   run.name = "broken";
