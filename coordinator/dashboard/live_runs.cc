@@ -1,5 +1,7 @@
 #include "dashboard/live_runs.h"
 
+#include <algorithm>
+
 namespace cgnp {
 
 void LiveRuns::Fold(ProgressReader& progress, DomainReaders& domain) {
@@ -21,8 +23,15 @@ void LiveRuns::FoldProgress(ProgressReader& reader) {
   }
 }
 
+// A take returns its samples instance by instance, not in the order they were written: the
+// instance of a generation another writer made first (a forger writing high generations
+// first) comes before an older one's, which LiveHistory would then drop as out of order. A
+// run's writer writes its generations in order, so sorting by generation restores it.
 void LiveRuns::FoldGenerations(DomainReaders& domain) {
-  for (const dds::GenerationMsg& g : domain.TakeGenerations()) history_.Add(domain.GenerationParticipant(g), g);
+  std::vector<dds::GenerationMsg> samples = domain.TakeGenerations();
+  std::stable_sort(samples.begin(), samples.end(),
+                   [](const dds::GenerationMsg& a, const dds::GenerationMsg& b) { return a.generation < b.generation; });
+  for (const dds::GenerationMsg& g : samples) history_.Add(domain.GenerationParticipant(g), g);
 }
 
 void LiveRuns::FoldStatuses(DomainReaders& domain) {

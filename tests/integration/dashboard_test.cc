@@ -549,8 +549,10 @@ TEST_F(DashboardTest, ALateDashboardDrawsTheWholeForgedRunAndSeesWorkersAndTheCo
   const std::string id = "dds/" + run.run_id;
   const auto run_json = [&] { return GetJson("/api/run?id=" + QueryValue(id)); };
   json live;
-  ASSERT_TRUE(WaitFor([&] { return !(live = run_json()).is_null() && live["curve"].size() >= 6; }, seconds(20)))
-      << ReadText(dir_ / "dashboard.log");
+  // The curve's history comes at once; the workers' statuses with their next one.
+  ASSERT_TRUE(WaitFor([&] { return !(live = run_json()).is_null() && live["curve"].size() >= 6 &&
+                                   live["workers"].size() == 2; }, seconds(20)))
+      << ReadText(dir_ / "dashboard.log") << live.dump();
   // The live curve is the run's own rows (its checkpoint's, as the folder view reads them).
   const json folder = GetJson("/api/run?id=folder%2Flate");
   ASSERT_FALSE(folder.is_null());
