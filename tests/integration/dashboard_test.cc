@@ -131,6 +131,12 @@ TEST_F(DashboardTest, AFinishedRunShowsAsItsSummaryAndItsCurveAsItsGenerations) 
   StartDashboard();
   ASSERT_EQ(train.Wait(seconds(60)), 0) << ReadText(dir_ / "train.log");
   const json summary = Summary(out);
+  // run.json says what summary.json does of the config; in-process, the run has no DDS id.
+  const json identity = json::parse(ReadText(out + "/run.json"));
+  EXPECT_EQ(identity["run_id"], "");
+  EXPECT_EQ(identity["config_path"], summary["config_path"]);
+  EXPECT_EQ(identity["config_content_hash"], summary["config_content_hash"]);
+  EXPECT_EQ(identity["preset"], summary["preset"]);
 
   json row;
   ASSERT_TRUE(WaitFor([&] { return !(row = Row("folder/smoke")).is_null() && row["status"] == "done"; }, seconds(10)));
@@ -181,6 +187,8 @@ TEST_F(DashboardTest, ARunOverDdsShowsLiveItsCurveGainingPointsThenAsDone) {
   WaitFor([&] { return (gained = curve().size() > first) || !coordinator.running(); }, seconds(60));
   EXPECT_TRUE(gained) << "the curve gained no point while the run went";
   ASSERT_EQ(coordinator.Wait(seconds(60)), 0) << ReadText(dir_ / "coordinator.log");
+  EXPECT_EQ("dds/" + json::parse(ReadText(dir_ / "runs/live/run.json"))["run_id"].get<std::string>(), id)
+      << "run.json names the id the run published under";
 
   json live;
   ASSERT_TRUE(WaitFor([&] { return !(live = Row(id)).is_null() && live["status"] == "done"; }, seconds(10)))
