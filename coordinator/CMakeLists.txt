@@ -17,6 +17,7 @@ add_library(cgnp_training STATIC
   optimizer/tournament_mu_plus_lambda.cc
   optimizer/uniform_crossover.cc
   hill_climbing.cc
+  confirmation_shots.cc
   result_cache.cc
   result_verifier.cc
   shot_slicing.cc

@@ -1,5 +1,6 @@
 #include "hill_climbing.h"
 
+#include <algorithm>
 #include <set>
 
 namespace cgnp {
@@ -57,6 +58,27 @@ bool ClimbOneRound(std::vector<Individual>& climbers,
       climbers[c] = Individual{neighbours[c][best], best_fitness};
       moved = true;
     }
+  }
+  return moved;
+}
+
+bool ClimbOneRoundConfirmed(std::vector<Individual>& climbers, const std::vector<std::vector<Genome>>& neighbours,
+                            const std::vector<std::vector<double>>& neighbour_fitness, int tries,
+                            const std::function<bool(const Genome& from, const Genome& to)>& confirms) {
+  bool moved = false;
+  for (size_t c = 0; c < climbers.size(); ++c) {
+    std::vector<size_t> better;
+    for (size_t n = 0; n < neighbours[c].size(); ++n)
+      if (neighbour_fitness[c][n] > climbers[c].fitness) better.push_back(n);
+    std::stable_sort(better.begin(), better.end(),
+                     [&](size_t a, size_t b) { return neighbour_fitness[c][a] > neighbour_fitness[c][b]; });
+    if (better.size() > static_cast<size_t>(tries)) better.resize(tries);
+    for (const size_t n : better)
+      if (confirms(climbers[c].genome, neighbours[c][n])) {
+        climbers[c] = Individual{neighbours[c][n], neighbour_fitness[c][n]};
+        moved = true;
+        break;
+      }
   }
   return moved;
 }

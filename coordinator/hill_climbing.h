@@ -1,6 +1,7 @@
 #ifndef CGNP_COORDINATOR_HILL_CLIMBING_H_
 #define CGNP_COORDINATOR_HILL_CLIMBING_H_
 
+#include <functional>
 #include <vector>
 
 #include "cgnp/genome.h"
@@ -29,6 +30,14 @@ std::vector<Individual> Climbers(const std::vector<Individual>& population, size
 bool ClimbOneRound(std::vector<Individual>& climbers,
                    const std::vector<std::vector<Genome>>& neighbours,
                    const std::vector<std::vector<double>>& neighbour_fitness);
+
+// The same round with each move confirmed (pb::Confirmation): a climber's neighbours better
+// than it on the training shots are tried best first (the first of equal ones first), at
+// most `tries` of them, and it moves to the first that `confirms(climber, neighbour)`
+// accepts; when none is accepted it stays. Returns whether any climber moved.
+bool ClimbOneRoundConfirmed(std::vector<Individual>& climbers, const std::vector<std::vector<Genome>>& neighbours,
+                            const std::vector<std::vector<double>>& neighbour_fitness, int tries,
+                            const std::function<bool(const Genome& from, const Genome& to)>& confirms);
 
 }  // namespace cgnp
 

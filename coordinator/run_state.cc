@@ -45,6 +45,7 @@ pb::Checkpoint RunState::ToCheckpoint(const std::string& config_hash, double tra
   ToProto(s.population, c.mutable_population());
   for (std::uint64_t word : s.random.state()) c.add_random_state(word);
   s.cache.SaveTo(c.mutable_cache());
+  s.confirmed.SaveTo(c.mutable_confirmed());
   for (const GenerationRow& row : s.rows) c.add_csv_rows(FormatGenerationRow(row));
   c.set_hc_round(s.hc_round);
   ToProto(s.climbers, c.mutable_climbers());
@@ -68,6 +69,7 @@ RunState RunState::FromCheckpoint(const pb::Checkpoint& c, const TrainingPlan& p
   s.optimizer->RestoreState(c.optimizer_state());
   s.random.set_state({c.random_state(0), c.random_state(1), c.random_state(2), c.random_state(3)});
   s.cache.LoadFrom(c.cache());
+  s.confirmed.LoadFrom(c.confirmed());
   s.generation = c.generation();
   s.population = FromProto(c.population());
   s.hc_round = c.hc_round();

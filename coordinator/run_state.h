@@ -39,6 +39,9 @@ struct SearchState {
   std::vector<std::uint64_t> climber_evaluations;
   // The rounds in which each climber moved (climbers' order). Empty before the first round.
   std::vector<int> climber_moves;
+  // Hill climbing's confirmation figures (pb::Confirmation; ConfirmationShots::Fitness) of
+  // every genome a move was confirmed against or with. Empty without confirmation.
+  ResultCache confirmed;
   double ga_best = 0;                     // the final population's best, once the GA is done
   std::vector<GenerationRow> rows;        // generations.csv so far
 };

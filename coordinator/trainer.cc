@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <numeric>
 #include <set>
+#include <thread>
 
 #include <spdlog/spdlog.h>
 
@@ -33,7 +34,12 @@ double Seconds(std::chrono::steady_clock::time_point since) {
 Trainer::Trainer(const TrainingPlan& plan, Evaluator& evaluator, std::string out_dir, ProgressSink* progress)
     : plan_(plan), evaluator_(evaluator), out_dir_(std::move(out_dir)), progress_(progress),
       template_(BuildNetwork(plan.definition.network(), BuildContext{"run definition", "", "", 0})),
-      genes_(ListGenes(*template_)), state_(plan_, genes_) {}
+      genes_(ListGenes(*template_)), state_(plan_, genes_) {
+  if (plan_.config.hill_climbing().has_confirmation())
+    confirmation_ = std::make_unique<ConfirmationShots>(
+        plan_.definition, plan_.config.hill_climbing().confirmation(),
+        static_cast<int>(std::max(1u, std::thread::hardware_concurrency())), nullptr);
+}
 
 std::vector<double> Trainer::EvaluateGenomes(const std::vector<Genome>& genomes) {
   // Each distinct genome not seen before becomes one task, in order of first appearance.
@@ -159,13 +165,31 @@ void Trainer::RunHillClimbing() {
       k += n.size();
     }
     const std::vector<Individual> before = search().climbers;
-    search().hc_local_max = !ClimbOneRound(search().climbers, neighbours, per_climber);
+    search().hc_local_max =
+        confirmation_ ? !ClimbOneRoundConfirmed(search().climbers, neighbours, per_climber, hc.confirmation().tries(),
+                                                [this](const Genome& from, const Genome& to) { return Confirms(from, to); })
+                      : !ClimbOneRound(search().climbers, neighbours, per_climber);
     CountClimberMoves(before);
     ++search().hc_round;
     AddRow(generations + search().hc_round, search().climbers, Seconds(row_started_));
     SaveCheckpoint();
     Report("hill_climbing", generations + search().hc_round, search().climbers);
   }
+}
+
+bool Trainer::Confirms(const Genome& from, const Genome& to) {
+  std::vector<Genome> missing;
+  for (const Genome* g : {&from, &to})
+    if (!search().confirmed.Find(*g) && (missing.empty() || missing.front() != *g)) missing.push_back(*g);
+  if (!missing.empty()) {
+    const std::vector<double> fitness = confirmation_->Fitness(missing);
+    for (size_t i = 0; i < missing.size(); ++i) {
+      ResultCache::Entry entry;
+      entry.fitness = fitness[i];
+      search().confirmed.Put(missing[i], std::move(entry));
+    }
+  }
+  return search().confirmed.Find(to)->fitness > search().confirmed.Find(from)->fitness;
 }
 
 void Trainer::CountClimberEvaluations(const std::vector<std::vector<Genome>>& neighbours) {
@@ -309,6 +333,7 @@ RunSummary Trainer::SummaryOfRun(const std::string& status) const {
   s.ga_evaluations = search().rows.size() > generations ? search().rows[generations].evaluations : s.evaluations;
   s.hc_evaluations = s.evaluations - s.ga_evaluations;
   s.climber_evaluations = search().climber_evaluations;
+  if (confirmation_) s.confirmation_evaluations = search().confirmed.size() * confirmation_->seeds();
   s.climbers = ClimberAccounts();
   s.wall_seconds = TrainingSeconds();
   s.workers_seen = evaluator_.workers_seen();

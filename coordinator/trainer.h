@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "confirmation_shots.h"
 #include "evaluator.h"
 #include "individual.h"
 #include "progress_sink.h"
@@ -56,6 +57,9 @@ class Trainer {
   void StartGa();
   void RunGa();
   void RunHillClimbing();
+  // Whether `to` is better than `from` on the confirmation shots (hill_climbing.confirmation),
+  // each evaluated there once over the run (SearchState::confirmed).
+  bool Confirms(const Genome& from, const Genome& to);
   // Adds the evaluations one round's `neighbours` (per climber) will cost to each climber's count.
   void CountClimberEvaluations(const std::vector<std::vector<Genome>>& neighbours);
   // Adds a move to each climber that is better now than `before` this round.
@@ -94,6 +98,7 @@ class Trainer {
   RunState state_;                    // all of it in the checkpoint
   ResultCache store_;                 // results kept through a replay, used as they are asked for
   int replays_ = 0;
+  std::unique_ptr<ConfirmationShots> confirmation_;   // with hill_climbing.confirmation only
 
   std::chrono::steady_clock::time_point started_;
   std::chrono::steady_clock::time_point row_started_;

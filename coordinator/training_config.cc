@@ -8,6 +8,7 @@
 #include "dds/sample_limits.h"
 #include "optimizer/optimizer.h"
 #include "scenarios/scenario_config.h"
+#include "scenarios/scenario_types.h"
 #include "scenarios/shot_blocks.h"
 #include "shot_slicing.h"
 #include "util/hash.h"
@@ -52,6 +53,15 @@ void ResolveHillClimbing(pb::HillClimbing& hc, const std::string& file) {
   if (hc.max_rounds() == 0) hc.set_max_rounds(20);
   Require(hc.top_fraction() > 0 && hc.top_fraction() <= 1, file, "hill_climbing.top_fraction", "must be in (0, 1]");
   Require(hc.max_rounds() > 0 && hc.max_rounds() <= 100000, file, "hill_climbing.max_rounds", "must be 1..100000");
+  pb::Confirmation& c = *hc.mutable_confirmation();
+  if (c.seeds().empty()) {
+    hc.clear_confirmation();
+    return;
+  }
+  if (c.tries() == 0) c.set_tries(3);
+  Require(c.tries() >= 1 && c.tries() <= 100, file, "hill_climbing.confirmation.tries", "must be 1..100");
+  Require(c.shots() >= 0 && c.shots() <= 1000000, file, "hill_climbing.confirmation.shots", "must be 0..1000000");
+  Require(c.seeds().size() <= 100, file, "hill_climbing.confirmation.seeds", "at most 100");
 }
 
 void ResolveDispatch(pb::DispatchSettings& d, const std::string& file) {
@@ -141,6 +151,13 @@ TrainingPlan LoadTrainingPlan(const std::string& path, const std::string& preset
   *d.mutable_network() = NetworkToProto(*network, /*inline_files=*/true);
   *d.mutable_scenario() = ResolvedScenario(path, config, scenario_overrides);
   d.set_evaluation_seed(config.evaluation_seed());
+  for (const std::uint64_t seed : config.hill_climbing().confirmation().seeds())
+    Require(seed != config.evaluation_seed(), path, "hill_climbing.confirmation.seeds",
+            "must not hold the training's evaluation_seed (" + std::to_string(seed) + ")");
+  if (config.hill_climbing().confirmation().shots() > 0) {
+    const ScenarioType* type = FindScenarioType(d.scenario().kind_case());
+    Require(type && type->set_shots, path, "hill_climbing.confirmation.shots", "only for a scenario of shots");
+  }
   d.set_genome_length(static_cast<int>(ListGenes(*network).size()));
   Require(d.genome_length() > 0, path, "network", "the template has no optimised genes");
   // Workers parse the definition with protobuf's binary parser and its limits: what would not

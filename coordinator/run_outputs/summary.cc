@@ -28,6 +28,7 @@ json Encode(const RunSummary& s) {
       {"dispatch", s.dispatch},
   };
   if (s.preset) j["preset"] = *s.preset;
+  if (s.confirmation_evaluations > 0) j["evaluations_by_phase"]["hc_confirmation"] = s.confirmation_evaluations;
   if (s.optimizer) j["optimizer"] = *s.optimizer;
   if (s.done()) {
     j["best_fitness"] = s.best_fitness;
@@ -103,6 +104,7 @@ RunSummary ParseSummary(const std::string& text, const std::string& where) {
     if (!phases->is_object()) throw InputError(where + ": \"evaluations_by_phase\" is " + phases->type_name());
     Take(*phases, "ga", s.ga_evaluations, where + ": evaluations_by_phase");
     Take(*phases, "hill_climbing", s.hc_evaluations, where + ": evaluations_by_phase");
+    Take(*phases, "hc_confirmation", s.confirmation_evaluations, where + ": evaluations_by_phase");
   }
   Take(j, "hc_evaluations_by_climber", s.climber_evaluations, where);
   if (const auto climbers = j.find("hc_climbers"); climbers != j.end() && !climbers->is_null())

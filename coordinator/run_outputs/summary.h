@@ -52,6 +52,9 @@ struct RunSummary {
   // climbing's (ga + hc = evaluations), and hill climbing's per climber, in the order they were chosen (best first).
   // Zero and empty in summaries written before they were kept.
   std::uint64_t ga_evaluations = 0, hc_evaluations = 0;
+  // Hill climbing's confirmation evaluations (a genome on one confirmation seed each; in this
+  // process, not counted in `evaluations`): "hc_confirmation", written when not 0.
+  std::uint64_t confirmation_evaluations = 0;
   std::vector<std::uint64_t> climber_evaluations;
   // Each climber's account (climber_summary.h), in the same order ("hc_climbers"); empty in
   // summaries written before it was kept.

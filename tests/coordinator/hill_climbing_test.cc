@@ -65,5 +65,36 @@ TEST(HillClimbingTest, ARoundWithoutAStrictlyBetterNeighbourIsALocalMaximum) {
   EXPECT_FALSE(ClimbOneRound(lonely, {{}}, {{}}));   // no neighbours at all
 }
 
+// pb::Confirmation: better neighbours tried best first (the first of equal ones first), at
+// most `tries`, the climber moving to the first confirmed; none confirmed, it stays.
+TEST(HillClimbingTest, AConfirmedRoundMovesToTheBestNeighbourTheConfirmationAccepts) {
+  std::vector<Individual> climbers = {{{0, 0}, 1.0}, {{1, 1}, 5.0}};
+  const std::vector<std::vector<Genome>> neighbours = {{{0, 1}, {0, 2}, {0, 3}, {0, 4}}, {{1, 2}, {1, 3}}};
+  const std::vector<std::vector<double>> fitness = {{2.0, 4.0, 3.0, 4.0}, {6.0, 7.0}};
+  std::vector<Genome> asked;
+  auto confirms = [&](const Genome& from, const Genome& to) {
+    asked.push_back(to);
+    EXPECT_TRUE(from == (Genome{0, 0}) || from == (Genome{1, 1}));
+    return to == (Genome{0, 3}) || to == (Genome{1, 2});   // the third best of climber 0, the second of 1
+  };
+  EXPECT_TRUE(ClimbOneRoundConfirmed(climbers, neighbours, fitness, 3, confirms));
+  EXPECT_EQ(asked, (std::vector<Genome>{{0, 2}, {0, 4}, {0, 3}, {1, 3}, {1, 2}}));
+  EXPECT_EQ(climbers[0].genome, (Genome{0, 3}));
+  EXPECT_EQ(climbers[0].fitness, 3.0) << "the climber keeps its training fitness";
+  EXPECT_EQ(climbers[1].genome, (Genome{1, 2}));
+}
+
+TEST(HillClimbingTest, AConfirmedRoundTriesAtMostItsTriesAndStaysWhenNoneIsConfirmed) {
+  std::vector<Individual> climbers = {{{0, 0}, 1.0}};
+  int asked = 0;
+  auto never = [&](const Genome&, const Genome&) { return ++asked, false; };
+  EXPECT_FALSE(ClimbOneRoundConfirmed(climbers, {{{0, 1}, {0, 2}, {0, 3}}}, {{2.0, 3.0, 4.0}}, 2, never));
+  EXPECT_EQ(asked, 2);
+  EXPECT_EQ(climbers[0].genome, (Genome{0, 0}));
+  auto always = [&](const Genome&, const Genome&) { return ++asked, true; };
+  EXPECT_FALSE(ClimbOneRoundConfirmed(climbers, {{{0, 1}}}, {{0.5}}, 3, always)) << "no better neighbour: not asked";
+  EXPECT_EQ(asked, 2);
+}
+
 }  // namespace
 }  // namespace cgnp

@@ -202,6 +202,36 @@ TEST_P(OptimizerResumeTest, AnInterruptedRunResumesToTheUninterruptedOutputs) {
 
 // gen0_best.textproto is written with generation 0's checkpoint (a checkpoint implies it),
 // ga_best.textproto when the GA ends; an interrupted and resumed run writes the clean run's.
+// hill_climbing.confirmation: the one climber (the top 5% of 12) moves only to a neighbour
+// that is better on the confirmation seeds' shots too, so the best network beats the GA's
+// best there; the confirmation's evaluations are counted apart; and a run interrupted in hill
+// climbing resumes to the uninterrupted outputs (the figures are in the checkpoint).
+TEST_F(TrainerTest, ConfirmedClimbingMovesOnlyWhereTheConfirmationShotsAgreeAndResumesAlike) {
+  std::string config = ReadFile(In(dir_, "smoke.textproto"));
+  const std::string hc = "hill_climbing { top_fraction: 0.1 max_rounds: 2 }";
+  config.replace(config.find(hc), hc.size(),
+                 "hill_climbing { top_fraction: 0.05 max_rounds: 3 confirmation { seeds: [101, 102] } }");
+  std::ofstream(In(dir_, "smoke.textproto")) << config;
+  const Outputs confirmed = Train(dir_, "confirmed", nullptr);
+  const std::uint64_t confirmations = confirmed.summary["evaluations_by_phase"]["hc_confirmation"];
+  EXPECT_GE(confirmations, 4u) << "the climber and a neighbour at least, on 2 seeds each";
+  EXPECT_EQ(confirmations % 2, 0u);
+  ASSERT_EQ(confirmed.summary["hc_climbers"].size(), 1u);
+  ASSERT_TRUE(confirmed.summary["hc_climbers"][0]["improved"].get<bool>()) << "a move to check";
+
+  const pb::RunDefinition definition = Definition();
+  auto on_confirmation_shots = [&](const std::string& file) {
+    const auto network = LoadNetwork(In(dir_, "confirmed") + "/" + file);
+    return Evaluate(network.get(), definition.scenario(), 101).fitness +
+           Evaluate(network.get(), definition.scenario(), 102).fitness;
+  };
+  EXPECT_GT(on_confirmation_shots("best.textproto"), on_confirmation_shots("ga_best.textproto"));
+
+  InterruptingEvaluator interrupting(definition, /*interrupt_at=*/7);   // 5 GA calls, then round 2
+  EXPECT_THROW(Train(dir_, "resumed", &interrupting), Interrupted);
+  ExpectSame(Train(dir_, "resumed", nullptr, /*resume=*/true), confirmed);
+}
+
 // issue 15, "Where evaluations go": the GA's and hill climbing's shares, and each climber's.
 TEST_F(TrainerTest, TheSummaryCountsEvaluationsPerPhaseAndPerClimber) {
   const nlohmann::json& s = clean_.summary;

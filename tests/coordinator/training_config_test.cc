@@ -79,6 +79,35 @@ std::string RefusalOf(const std::string& config) {
   return "";
 }
 
+// hill_climbing.confirmation: off without seeds; tries default 3; its seeds apart from the
+// training's evaluation_seed; shots only for a scenario of shots.
+TEST(TrainingConfigTest, ConfirmationSeedsAreApartFromTheTrainingsAndShotsNeedAScenarioOfShots) {
+  TempDir dir;
+  auto config = [&](const std::string& network, const std::string& scenario, const std::string& confirmation) {
+    return dir.File("c.textproto", "network: \"" + Source("configs/networks/" + network + ".textproto") +
+                                       "\"\nscenario: \"" + Source("configs/scenarios/" + scenario + ".textproto") +
+                                       "\"\nevaluation_seed: 7\nga { population: 4 }\nhill_climbing { confirmation { " +
+                                       confirmation + " } }\n");
+  };
+  const std::string defending = config("goal_defending", "smoke_goal_defending", "seeds: [11, 12]");
+  const pb::HillClimbing hc = LoadTrainingPlan(defending, "", std::nullopt).config.hill_climbing();
+  ASSERT_TRUE(hc.has_confirmation());
+  EXPECT_EQ(hc.confirmation().tries(), 3);
+  EXPECT_FALSE(LoadTrainingPlan(config("goal_defending", "smoke_goal_defending", "tries: 5"), "", std::nullopt)
+                   .config.hill_climbing()
+                   .has_confirmation())
+      << "no seeds: off";
+  std::string message = RefusalOf(config("goal_defending", "smoke_goal_defending", "seeds: [11, 7]"));
+  EXPECT_NE(message.find("c.textproto: hill_climbing.confirmation.seeds: must not hold the training's evaluation_seed (7)"),
+            std::string::npos)
+      << message;
+  message = RefusalOf(config("goal_defending", "smoke_goal_defending", "seeds: [11] tries: 0 shots: -1"));
+  EXPECT_NE(message.find("hill_climbing.confirmation.shots"), std::string::npos) << message;
+  message = RefusalOf(config("target_rotation", "target_rotation", "seeds: [11] shots: 100"));
+  EXPECT_NE(message.find("hill_climbing.confirmation.shots: only for a scenario of shots"), std::string::npos) << message;
+  EXPECT_EQ(RefusalOf(config("target_rotation", "target_rotation", "seeds: [11]")), "");
+}
+
 // dispatch.shot_slices (shot_slicing.h): K or auto for target pursuit; the keeper, rotation
 // and goal defending refuse it naming the file, the setting and why.
 TEST(TrainingConfigTest, ShotSlicesAreForScenariosWithIndependentRunsOnly) {
