@@ -98,7 +98,9 @@ size_t ExpectSameRecords(const std::vector<nlohmann::json>& seen, const std::vec
   };
   size_t p = 0;
   while (p < printed.size() && in_seen(0, printed[p]) == seen.size()) ++p;
-  EXPECT_LT(p, printed.size()) << who << " has no record equal to one of `monitor --json`";
+  EXPECT_LT(p, printed.size()) << who << " has no record equal to one of `monitor --json`; its last: "
+                               << (seen.empty() ? "none" : seen.back().dump())
+                               << "\n`monitor --json`'s last: " << (printed.empty() ? "none" : printed.back().dump());
   size_t compared = 0;
   for (size_t f = 0; p < printed.size(); ++p, ++compared) {
     f = in_seen(f, printed[p]);
@@ -131,7 +133,11 @@ TEST(FastDdsMonitorTest, SeesTheRunAsMonitorDoesAndDeparturesWithinASecond) {
                    LoopbackConfig()},
                   cyclone_log);
   Process early(FastDdsMonitorCommand(domain), early_log);
-  Process worker1(WorkerCommand(domain), dir / "worker1.log"), worker2(WorkerCommand(domain), dir / "worker2.log");
+  // Evaluations that sleep 10 ms each (no simulation: the monitors watch the run, not its
+  // results), so the run lasts about 2.5 s however fast the machine: a late monitor joins a
+  // run still going, and `monitor --json` prints a record every 100 ms of it.
+  const std::vector<std::string> slow = {"--test-noop-evaluation", "--test-cost-ms", "10"};
+  Process worker1(WorkerCommand(domain, slow), dir / "worker1.log"), worker2(WorkerCommand(domain, slow), dir / "worker2.log");
   ASSERT_TRUE(WaitFor([&] { return MatchedWriters(early_log, "cgnp_worker_status") == 2; }, seconds(20)))
       << ReadText(early_log);
 
@@ -153,6 +159,20 @@ TEST(FastDdsMonitorTest, SeesTheRunAsMonitorDoesAndDeparturesWithinASecond) {
   // Each worker, as the Fast DDS monitors saw it: its own pid, threads and build, and its
   // latest status at once for the monitor that joined late.
   std::vector<nlohmann::json> statuses = Samples(early_log, "cgnp_worker_status");
+  // The late monitor may have joined only just before the run ended (a quiet machine trains
+  // the rest in well under a second): give it the time a status takes to reach it, at most
+  // one heartbeat (2 s) and discovery.
+  auto late_saw_both = [&] {
+    int seen = 0;
+    for (const Process* worker : {&worker1, &worker2})
+      for (const nlohmann::json& s : Samples(late_log, "cgnp_worker_status"))
+        if (s.value("pid", 0) == worker->pid()) {
+          ++seen;
+          break;
+        }
+    return seen == 2;
+  };
+  WaitFor(late_saw_both, seconds(10));
   const std::vector<nlohmann::json> late_statuses = Samples(late_log, "cgnp_worker_status");
   char host[256] = {};
   ASSERT_EQ(::gethostname(host, sizeof host - 1), 0);
