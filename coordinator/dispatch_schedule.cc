@@ -145,13 +145,17 @@ bool DispatchSchedule::SomeWorkerForPending(const WorkerRegistry& registry) cons
   return false;
 }
 
-int DispatchSchedule::Window(const dds::WorkerStatusMsg& status) const {
+int TaskWindow(int threads, int capacity, double mean_evaluation_s) {
   constexpr double kWorkPerThread = 0.02;   // seconds of work queued per thread
-  const int threads = std::max(1, status.threads);
+  threads = std::max(1, threads);
   int window = 2 * threads;
-  if (mean_evaluation_s_ > 0)
-    window = std::max(window, static_cast<int>(threads * std::ceil(kWorkPerThread / mean_evaluation_s_)));
-  return std::min(window, status.capacity);
+  if (mean_evaluation_s > 0)
+    window = std::max(window, static_cast<int>(threads * std::ceil(kWorkPerThread / mean_evaluation_s)));
+  return std::min(window, capacity);
+}
+
+int DispatchSchedule::Window(const dds::WorkerStatusMsg& status) const {
+  return TaskWindow(status.threads, status.capacity, mean_evaluation_s_);
 }
 
 double DispatchSchedule::Deadline() const {

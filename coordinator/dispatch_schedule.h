@@ -29,6 +29,13 @@ namespace cgnp {
 // - Results are placed by index (task order), never by arrival: Complete fills the slot.
 // - Evaluation times (RecordEvaluation) span calls; they size windows and deadlines only,
 //   which move tasks between workers and never change a result.
+// How many tasks a worker of `threads` evaluation threads may hold at once: its advertised
+// `capacity`, but no more than about 20 ms of work per thread once the mean evaluation time
+// is known (`mean_evaluation_s` > 0; at least 2 per thread), so that a generation's last
+// tasks do not wait in one worker's queue while another is idle. (DispatchSchedule::Window;
+// cgnp-scale-bench's model of dispatch uses it too.)
+int TaskWindow(int threads, int capacity, double mean_evaluation_s);
+
 class DispatchSchedule {
  public:
   using Clock = std::chrono::steady_clock;
@@ -88,10 +95,8 @@ class DispatchSchedule {
 
   // Whether some eligible worker may take some waiting task.
   bool SomeWorkerForPending(const WorkerRegistry& registry) const;
-  // How many tasks worker `status` may hold at once: its advertised capacity, but no more
-  // than about 20 ms of work per thread once evaluation times are known (at least 2 per
-  // thread), so that a generation's last tasks do not wait in one worker's queue while
-  // another is idle.
+  // How many tasks worker `status` may hold at once (TaskWindow, with the evaluation times
+  // recorded so far).
   int Window(const dds::WorkerStatusMsg& status) const;
   // Seconds a task may be held: dispatch.task_timeout_s when set, else
   // max(reassign_bound_s, 4 x the slowest evaluation seen).

@@ -45,21 +45,10 @@ std::vector<Individual> Climbers(const std::vector<Individual>& population, size
 bool ClimbOneRound(std::vector<Individual>& climbers,
                    const std::vector<std::vector<Genome>>& neighbours,
                    const std::vector<std::vector<double>>& neighbour_fitness) {
-  bool moved = false;
-  for (size_t c = 0; c < climbers.size(); ++c) {
-    size_t best = neighbours[c].size();
-    double best_fitness = climbers[c].fitness;
-    for (size_t n = 0; n < neighbours[c].size(); ++n)
-      if (neighbour_fitness[c][n] > best_fitness) {
-        best = n;
-        best_fitness = neighbour_fitness[c][n];
-      }
-    if (best < neighbours[c].size()) {
-      climbers[c] = Individual{neighbours[c][best], best_fitness};
-      moved = true;
-    }
-  }
-  return moved;
+  // The best strictly better neighbour, the first of equal ones: a confirmed round that tries
+  // one and accepts it.
+  return ClimbOneRoundConfirmed(climbers, neighbours, neighbour_fitness, 1,
+                                [](const Genome&, const Genome&) { return true; });
 }
 
 bool ClimbOneRoundConfirmed(std::vector<Individual>& climbers, const std::vector<std::vector<Genome>>& neighbours,

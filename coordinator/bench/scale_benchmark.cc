@@ -49,6 +49,7 @@
 #include "dds/entity.h"
 #include "dds/topics.h"
 #include "dds_dispatcher.h"
+#include "dispatch_schedule.h"
 #include "local_workers.h"
 #include "optimizer/simple_ga.h"
 #include "scenarios/run_evaluator.h"
@@ -126,12 +127,11 @@ double WindowedMakespan(const std::vector<double>& costs, int workers, int windo
   return end;
 }
 
-// The window of a one-thread worker for tasks of `mean` seconds (DispatchSchedule::Window).
-int WindowFor(double mean) { return std::max(2, static_cast<int>(std::ceil(0.02 / mean))); }
-
+// The makespan on one-thread workers of the default capacity (32 a thread), their windows
+// as the dispatcher sizes them for tasks of the costs' mean.
 double Makespan(const std::vector<double>& costs, int workers) {
   const double mean = std::accumulate(costs.begin(), costs.end(), 0.0) / costs.size();
-  return WindowedMakespan(costs, workers, WindowFor(mean));
+  return WindowedMakespan(costs, workers, TaskWindow(1, 32, mean));
 }
 
 std::vector<double> Costs(std::uint64_t first_id, int tasks, const SyntheticCost& cost) {

@@ -13,6 +13,7 @@
 #include <chrono>
 #include <functional>
 #include <iostream>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -163,14 +164,9 @@ TEST(FastDdsMonitorTest, SeesTheRunAsMonitorDoesAndDeparturesWithinASecond) {
   // the rest in well under a second): give it the time a status takes to reach it, at most
   // one heartbeat (2 s) and discovery.
   auto late_saw_both = [&] {
-    int seen = 0;
-    for (const Process* worker : {&worker1, &worker2})
-      for (const nlohmann::json& s : Samples(late_log, "cgnp_worker_status"))
-        if (s.value("pid", 0) == worker->pid()) {
-          ++seen;
-          break;
-        }
-    return seen == 2;
+    std::set<int> pids;
+    for (const nlohmann::json& s : Samples(late_log, "cgnp_worker_status")) pids.insert(s.value("pid", 0));
+    return pids.count(worker1.pid()) && pids.count(worker2.pid());
   };
   WaitFor(late_saw_both, seconds(10));
   const std::vector<nlohmann::json> late_statuses = Samples(late_log, "cgnp_worker_status");
