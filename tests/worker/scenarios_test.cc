@@ -274,21 +274,21 @@ namespace cgnp {
 namespace {
 
 // goal_keeper.episode_shots: the keeper starts afresh every N shots. The thesis's keeper,
-// never reset, gets stuck early on seed 1000003 and misses almost every shot after; in
-// episodes of 200 shots the other four starts play on their own.
+// never reset, gets stuck early on seed 23 and misses almost every shot after (1.5% saves);
+// in episodes of 200 shots the other four starts play on their own (77.2%).
 TEST(KeeperEpisodesTest, AKeeperStuckInOneEpisodeStillPlaysTheOthers) {
   pb::Scenario one = Scenario("goal_keeper_thesis", 1000);
   pb::Scenario five = one;
   five.mutable_goal_keeper()->set_episode_shots(200);
   const std::string network = "configs/networks/appendix_d_reduced.textproto";
-  const double stuck = Eval(network, one, 1000003).Metric(shot_metric::kSaveRate);
-  const double episodes = Eval(network, five, 1000003).Metric(shot_metric::kSaveRate);
+  const double stuck = Eval(network, one, 23).Metric(shot_metric::kSaveRate);
+  const double episodes = Eval(network, five, 23).Metric(shot_metric::kSaveRate);
   EXPECT_LT(stuck, 0.1);
   EXPECT_GT(episodes, stuck + 0.5);
   // One episode of every shot is the default.
   pb::Scenario whole = one;
   whole.mutable_goal_keeper()->set_episode_shots(1000);
-  EXPECT_EQ(Eval(network, whole, 1000003).fitness, Eval(network, one, 1000003).fitness);
+  EXPECT_EQ(Eval(network, whole, 23).fitness, Eval(network, one, 23).fitness);
 }
 
 TEST(KeeperEpisodesTest, EpisodeZeroStartsWhereTheKeeperAlwaysStarted) {

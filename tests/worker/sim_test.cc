@@ -1,12 +1,14 @@
 // The simulated platform's physics: speeds, outlines, friction, calibration.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "scenarios/shots.h"
 #include "sim/ball.h"
 #include "sim/field.h"
 #include "sim/geometry.h"
+#include "sim/robot.h"
 #include "sim/world.h"
 
 namespace cgnp::sim {
@@ -25,15 +27,103 @@ TEST(SimTest, WallIsTwelveShapes) {
   EXPECT_EQ(triangles, 4);
 }
 
-TEST(SimTest, RobotIsBodyAndTwoScoops) {
-  // Main body, then per scoop two prongs and three pocket triangles; all within 75 x 75.
-  const auto shapes = RobotShapes();
-  ASSERT_EQ(shapes.size(), 11u);
-  for (const Outline& shape : shapes)
-    for (const b2Vec2& p : shape.points_mm) {
-      EXPECT_LE(std::fabs(p.x), robot::kHalfSize + 1e-4);
-      EXPECT_LE(std::fabs(p.y), robot::kHalfSize + 1e-4);
-    }
+using Body = PlatformSettings::RobotBody;
+
+bool InConvexPiece(const Outline& piece, b2Vec2 p) {
+  // Either winding: p is inside when it is on the same side of every edge.
+  int left = 0, right = 0;
+  const auto& v = piece.points_mm;
+  for (size_t i = 0; i < v.size(); ++i) {
+    const double c = b2Cross(v[(i + 1) % v.size()] - v[i], p - v[i]);
+    left += c > 0;
+    right += c < 0;
+  }
+  return left == 0 || right == 0;
+}
+
+bool InOutline(const std::vector<b2Vec2>& outline, b2Vec2 p) {   // even-odd ray casting
+  bool inside = false;
+  for (size_t i = 0, j = outline.size() - 1; i < outline.size(); j = i++) {
+    const b2Vec2 a = outline[i], b = outline[j];
+    if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) inside = !inside;
+  }
+  return inside;
+}
+
+TEST(SimTest, RobotBodiesHaveTheirPieces) {
+  const auto two = RobotShapes(Body::kTwoPieces), eleven = RobotShapes(Body::kElevenPieces);
+  ASSERT_EQ(two.size(), 2u);
+  ASSERT_EQ(eleven.size(), 11u);
+  for (const Outline& piece : two) EXPECT_LE(piece.points_mm.size(), static_cast<size_t>(b2_maxPolygonVertices));
+}
+
+TEST(SimTest, BothRobotBodiesCoverExactlyTheOutline) {
+  // On a grid of points off every edge (the offset 0.0123 mm keeps them off), a point is in
+  // some piece of either body exactly when it is inside the outline; no two pieces overlap.
+  const std::vector<b2Vec2> outline = RobotOutline();
+  int inside = 0;
+  for (Body body : {Body::kTwoPieces, Body::kElevenPieces}) {
+    const auto pieces = RobotShapes(body);
+    for (double x = -40.0123; x < 40; x += 0.25)
+      for (double y = -40.0123; y < 40; y += 0.25) {
+        const b2Vec2 p(static_cast<float>(x), static_cast<float>(y));
+        int covering = 0;
+        for (const Outline& piece : pieces) covering += InConvexPiece(piece, p);
+        ASSERT_LE(covering, 1) << "pieces overlap at " << x << ", " << y;
+        ASSERT_EQ(covering == 1, InOutline(outline, p)) << "at " << x << ", " << y;
+        inside += covering;
+      }
+  }
+  EXPECT_GT(inside, 2 * 83000);   // 5,212.5 mm2 at 16 points per mm2: about 83,400 per body
+}
+
+TEST(SimTest, TwoPieceRobotHasTheOutlinesMassCentreAndInertia) {
+  // The outline's area and polar second moment about its origin by the shoelace sums, apart
+  // from Box2D's own polygon mass.
+  const std::vector<b2Vec2> v = RobotOutline();
+  double area = 0, moment = 0;
+  for (size_t i = 0; i < v.size(); ++i) {
+    const b2Vec2 a = v[i], b = v[(i + 1) % v.size()];
+    const double cross = b2Cross(a, b);
+    area += cross / 2;
+    moment += cross * (a.x * a.x + a.x * b.x + b.x * b.x + a.y * a.y + a.y * b.y + b.y * b.y) / 12;
+  }
+  const PlatformSettings platform;
+  SoccerWorld world(platform);
+  world.AddRobot(Pose{0, 0, 0});
+  const b2Body& robot = world.robot(0);
+  const double mm2_per_unit2 = kMmPerUnit * kMmPerUnit;
+  EXPECT_NEAR(robot.GetMass(), platform.robot_mass_kg, 1e-6);
+  EXPECT_NEAR(robot.GetLocalCenter().Length(), 0, 1e-6);
+  const double expected = platform.robot_mass_kg * moment / area / mm2_per_unit2;
+  EXPECT_NEAR(robot.GetInertia(), expected, 1e-5 * expected);
+  const b2MassData data = RobotMassData(platform);
+  EXPECT_FLOAT_EQ(data.I, robot.GetInertia());
+}
+
+// The largest sideways speed (mm/s) of a ball shot square at the side of a still robot
+// facing north, from 36 mm behind its centre to 36 mm ahead of it, 30 steps after release.
+double LargestSidewaysBounce(Body body) {
+  double largest = 0;
+  for (double offset = -36; offset <= 36; offset += 3) {
+    PlatformSettings platform;
+    platform.robot_body = body;
+    SoccerWorld world(platform);
+    world.AddRobot(Pose{0, 0, 90});
+    world.AddBall(200, offset, /*sensor=*/false, 0);
+    PlaceBall(world.ball(0), 200, offset, -1000, 0);
+    for (int i = 0; i < 30; ++i) world.Step();
+    largest = std::max(largest, std::fabs(ToMm(world.ball(0).GetLinearVelocity().y)));
+  }
+  return largest;
+}
+
+TEST(SimTest, TheRobotsSideBouncesABallAsOneFlatEdge) {
+  // Off a flat side the ball turns only by the robot's own turn: 70 mm/s at the ends. The
+  // eleven pieces' seams, 27.5 mm either side of the centre, kick a ball hitting near them
+  // sideways at up to 330 mm/s (docs/BENCHMARKS.md, "Simulation cost").
+  EXPECT_LT(LargestSidewaysBounce(Body::kTwoPieces), 100);
+  EXPECT_GT(LargestSidewaysBounce(Body::kElevenPieces), 250);
 }
 
 TEST(SimTest, RobotMassIsThePlatforms) {

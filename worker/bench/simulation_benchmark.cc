@@ -58,11 +58,13 @@
 // --benchmark_filter=GoalDefending, --benchmark_repetitions=3.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <exception>
 #include <functional>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <optional>
@@ -101,8 +103,9 @@ namespace {
 // The fixed command of the BareSpin robots: spin in place (a robot stays where it was placed).
 constexpr double kSpinLeft = 0.5, kSpinRight = -0.5;
 // Starts reconstructed here must agree with the full run's first recorded frame this closely
-// (mm; one step from rest moves a robot at most ~2 mm).
-constexpr double kStartTolerance = 5;
+// (mm; the platform sets wheel speeds, so one step from rest moves a robot up to 1/60 of its
+// top speed: 16.7 mm at 1 m/s).
+constexpr double kStartTolerance = 20;
 constexpr const char* kDefaultMinTime = "0.5";
 
 enum class Kind { kPursuit, kRotation, kDefending, kKeeper };
@@ -123,6 +126,29 @@ constexpr ScenarioInfo kScenarios[] = {
      "configs/networks/pong_keeper.textproto"},
     {Kind::kKeeper, "GoalKeeper", "configs/scenarios/goal_keeper.textproto",
      "configs/networks/pong_keeper.textproto"},
+};
+
+using Body = sim::PlatformSettings::RobotBody;
+
+// A scenario simulated with one of the robot's two bodies (sim/robot.h). Benchmarks of the
+// eleven-piece body, the platform's before the two-piece one, carry the suffix
+// /ElevenPieces: the summary compares the two in the same run.
+struct Variant {
+  const ScenarioInfo* info;
+  Body body;
+  const char* suffix;
+  std::string Name(const char* kind) const { return std::string(kind) + "/" + info->bench_name + suffix; }
+};
+
+constexpr Variant kVariants[] = {
+    {&kScenarios[0], Body::kTwoPieces, ""},
+    {&kScenarios[1], Body::kTwoPieces, ""},
+    {&kScenarios[2], Body::kTwoPieces, ""},
+    {&kScenarios[3], Body::kTwoPieces, ""},
+    {&kScenarios[0], Body::kElevenPieces, "/ElevenPieces"},
+    {&kScenarios[1], Body::kElevenPieces, "/ElevenPieces"},
+    {&kScenarios[2], Body::kElevenPieces, "/ElevenPieces"},
+    {&kScenarios[3], Body::kElevenPieces, "/ElevenPieces"},
 };
 
 std::string SourcePath(const char* relative) { return std::string(CGNP_SOURCE_DIR) + "/" + relative; }
@@ -493,10 +519,13 @@ void CheckReplay(const Case& c) {
   Require(mismatches == 0, std::to_string(mismatches) + " bodies end elsewhere in the replay");
 }
 
-Case MakeCase(const ScenarioInfo& info) {
+Case MakeCase(const Variant& variant) {
+  const ScenarioInfo& info = *variant.info;
   Case c;
   c.info = &info;
   c.scenario = LoadScenario(SourcePath(info.scenario_file));
+  c.scenario.mutable_platform()->set_robot_body(variant.body == Body::kElevenPieces ? pb::Platform::ELEVEN_PIECES
+                                                                                    : pb::Platform::TWO_PIECES);
   c.network = LoadNetwork(SourcePath(info.network_file));
   c.platform = PlatformOf(c.scenario);
   const bool goal = info.kind == Kind::kDefending || info.kind == Kind::kKeeper;
@@ -515,10 +544,10 @@ Case MakeCase(const ScenarioInfo& info) {
 
 // Built on first use (the recording evaluation and the check are not timed) and kept for the
 // whole run.
-const Case& GetCase(const ScenarioInfo& info) {
-  static std::map<const ScenarioInfo*, std::unique_ptr<Case>> cases;
-  auto& slot = cases[&info];
-  if (!slot) slot = std::make_unique<Case>(MakeCase(info));
+const Case& GetCase(const Variant& variant) {
+  static std::map<const Variant*, std::unique_ptr<Case>> cases;
+  auto& slot = cases[&variant];
+  if (!slot) slot = std::make_unique<Case>(MakeCase(variant));
   return *slot;
 }
 
@@ -535,17 +564,17 @@ void SetCounters(benchmark::State& state, const Case& c, bool full) {
                  " world_steps/eval=" + std::to_string(c.world_steps));
 }
 
-const Case* CaseOrSkip(benchmark::State& state, const ScenarioInfo* info) {
+const Case* CaseOrSkip(benchmark::State& state, const Variant* variant) {
   try {
-    return &GetCase(*info);
+    return &GetCase(*variant);
   } catch (const std::exception& e) {
     state.SkipWithError(e.what());
     return nullptr;
   }
 }
 
-void BM_Full(benchmark::State& state, const ScenarioInfo* info) {
-  const Case* c = CaseOrSkip(state, info);
+void BM_Full(benchmark::State& state, const Variant* variant) {
+  const Case* c = CaseOrSkip(state, variant);
   if (!c) {
     for (auto _ : state) {}
     return;
@@ -562,8 +591,8 @@ void BM_Full(benchmark::State& state, const ScenarioInfo* info) {
   SetCounters(state, *c, /*full=*/true);
 }
 
-void BM_Bare(benchmark::State& state, const ScenarioInfo* info, Drive drive) {
-  const Case* c = CaseOrSkip(state, info);
+void BM_Bare(benchmark::State& state, const Variant* variant, Drive drive) {
+  const Case* c = CaseOrSkip(state, variant);
   if (!c) {
     for (auto _ : state) {}
     return;
@@ -630,22 +659,30 @@ class CollectingReporter : public benchmark::BenchmarkReporter {
   int errors_ = 0;
 };
 
-void PrintSummary(const CollectingReporter& reporter, std::FILE* out) {
+// CPU seconds per robot-step of a variant's benchmark of `kind`, or a negative number.
+double SecondsPerRobotStep(const CollectingReporter& reporter, const Variant& v, const char* kind) {
+  const double per_eval = reporter.SecondsPerEval(v.Name(kind));
+  if (per_eval <= 0) return -1;
+  return per_eval / static_cast<double>(GetCase(v).robot_steps);   // built already: it ran
+}
+
+void PrintOverheads(const CollectingReporter& reporter, std::FILE* out) {
   constexpr double kTarget = 0.25;
   bool header = false;
   std::string overheads;
-  for (const ScenarioInfo& info : kScenarios) {
-    const double full = reporter.SecondsPerEval(std::string("Full/") + info.bench_name);
-    const double bare = reporter.SecondsPerEval(std::string("Bare/") + info.bench_name);
-    const double spin = reporter.SecondsPerEval(std::string("BareSpin/") + info.bench_name);
+  for (const Variant& v : kVariants) {
+    const double full = reporter.SecondsPerEval(v.Name("Full"));
+    const double bare = reporter.SecondsPerEval(v.Name("Bare"));
+    const double spin = reporter.SecondsPerEval(v.Name("BareSpin"));
     if (full <= 0 || bare <= 0) continue;
-    const Case& c = GetCase(info);   // built already: both benchmarks ran
+    const Case& c = GetCase(v);   // built already: both benchmarks ran
     if (!header) {
       std::fprintf(out,
                    "\nCost per robot-step, this run (CPU time). full: cgnp::Evaluate; bare: the same worlds, bodies "
                    "and steps with the\nrecorded wheel commands replayed, no networks, sensor reads or objectives; "
-                   "spin: bare with every robot\nspinning at (0.5, -0.5) instead (information only).\n"
-                   "%-16s %11s %11s %13s %13s %10s %10s %10s %9s %9s\n",
+                   "spin: bare with every robot\nspinning at (0.5, -0.5) instead (information only). (11): the "
+                   "eleven-piece robot.\n"
+                   "%-21s %11s %11s %13s %13s %10s %10s %10s %9s %9s\n",
                    "scenario", "robot_steps", "world_steps", "full r-st/s", "bare r-st/s", "full ns", "bare ns",
                    "spin ns", "full/bare", "full/spin");
       header = true;
@@ -656,22 +693,56 @@ void PrintSummary(const CollectingReporter& reporter, std::FILE* out) {
       std::snprintf(spin_ns, sizeof spin_ns, "%.1f", spin / rs * 1e9);
       std::snprintf(spin_ratio, sizeof spin_ratio, "%.3f", full / spin);
     }
-    const char* name = FindScenarioType(c.scenario.kind_case())->name.c_str();
-    std::fprintf(out, "%-16s %11ld %11ld %13.0f %13.0f %10.1f %10.1f %10s %9.3f %9s\n", name,
+    const std::string name =
+        FindScenarioType(c.scenario.kind_case())->name + (v.body == Body::kElevenPieces ? " (11)" : "");
+    std::fprintf(out, "%-21s %11ld %11ld %13.0f %13.0f %10.1f %10.1f %10s %9.3f %9s\n", name.c_str(),
                  c.robot_steps, c.world_steps, rs / full, rs / bare, full / rs * 1e9, bare / rs * 1e9, spin_ns,
                  full / bare, spin_ratio);
     char line[256];
     const double overhead = full / bare - 1;
     std::snprintf(line, sizeof line,
-                  "  %-16s overhead of networks, variables and objectives over bare Box2D: %+.1f%%  (target <= "
+                  "  %-21s overhead of networks, variables and objectives over bare Box2D: %+.1f%%  (target <= "
                   "%.0f%%: %s)\n",
-                  name, 100 * overhead, 100 * kTarget, overhead <= kTarget ? "ok" : "ABOVE");
+                  name.c_str(), 100 * overhead, 100 * kTarget, overhead <= kTarget ? "ok" : "ABOVE");
     overheads += line;
   }
   if (header) std::fprintf(out, "\n%s", overheads.c_str());
-  const double defending = reporter.SecondsPerEval("Full/GoalDefending");
+}
+
+// The two-piece robot against the eleven-piece one, per robot-step: the full evaluation's
+// ratio, and the floor, the two-piece robot's bare Box2D step over the eleven-piece full one
+// (networks cannot cost less than nothing). Target: the ratio at most 0.8 or the floor.
+void PrintBodies(const CollectingReporter& reporter, std::FILE* out) {
+  constexpr double kTarget = 0.8;
+  constexpr size_t kScenarioCount = std::size(kScenarios);
+  bool header = false;
+  for (size_t i = 0; i < kScenarioCount; ++i) {
+    const Variant& two = kVariants[i];
+    const Variant& eleven = kVariants[i + kScenarioCount];
+    const double full2 = SecondsPerRobotStep(reporter, two, "Full");
+    const double full11 = SecondsPerRobotStep(reporter, eleven, "Full");
+    const double bare2 = SecondsPerRobotStep(reporter, two, "Bare");
+    if (full2 <= 0 || full11 <= 0 || bare2 <= 0) continue;
+    if (!header) {
+      std::fprintf(out,
+                   "\nTwo-piece robot against eleven pieces, CPU per robot-step, this run (floor: two-piece bare / "
+                   "eleven-piece full)\n%-16s %10s %10s %10s %8s %8s %8s\n",
+                   "scenario", "full 11 ns", "full 2 ns", "bare 2 ns", "ratio", "floor", "target");
+      header = true;
+    }
+    const double ratio = full2 / full11, floor = bare2 / full11, target = std::max(kTarget, floor);
+    std::fprintf(out, "%-16s %10.1f %10.1f %10.1f %8.3f %8.3f %8.3f %s\n",
+                 FindScenarioType(GetCase(two).scenario.kind_case())->name.c_str(), full11 * 1e9, full2 * 1e9,
+                 bare2 * 1e9, ratio, floor, target, ratio <= target ? "ok" : "ABOVE");
+  }
+}
+
+void PrintSummary(const CollectingReporter& reporter, std::FILE* out) {
+  PrintOverheads(reporter, out);
+  PrintBodies(reporter, out);
+  const double defending = reporter.SecondsPerEval(kVariants[2].Name("Full"));
   if (defending > 0) {
-    const Case& c = GetCase(kScenarios[2]);
+    const Case& c = GetCase(kVariants[2]);
     std::fprintf(out, "\nGoal Defending, %d shots, pong keeper: %.2f evaluations/s (%.1f ms per evaluation)\n",
                  c.scenario.goal_defending().shots(), 1 / defending, 1e3 * defending);
   }
@@ -707,13 +778,10 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&n, args.data());
   if (benchmark::ReportUnrecognizedArguments(n, args.data())) return 1;
 
-  for (const ScenarioInfo& info : kScenarios) {
-    benchmark::RegisterBenchmark((std::string("Full/") + info.bench_name).c_str(), BM_Full, &info)
-        ->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark((std::string("Bare/") + info.bench_name).c_str(), BM_Bare, &info, Drive::kReplay)
-        ->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark((std::string("BareSpin/") + info.bench_name).c_str(), BM_Bare, &info, Drive::kSpin)
-        ->Unit(benchmark::kMillisecond);
+  for (const Variant& v : kVariants) {
+    benchmark::RegisterBenchmark(v.Name("Full").c_str(), BM_Full, &v)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(v.Name("Bare").c_str(), BM_Bare, &v, Drive::kReplay)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(v.Name("BareSpin").c_str(), BM_Bare, &v, Drive::kSpin)->Unit(benchmark::kMillisecond);
   }
 
   // The normal reporter, as --benchmark_format chooses it; the summary goes to stdout after

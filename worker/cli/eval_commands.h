@@ -9,8 +9,13 @@
 namespace cgnp {
 
 // The scenario in the file `path` (LoadScenario), with `shots` shots when it is positive
-// (--shots; goal scenarios only, an InputError naming the file otherwise).
-pb::Scenario ScenarioOf(const std::string& path, int shots);
+// (--shots; goal scenarios only, an InputError naming the file otherwise) and the pb::Platform
+// in protobuf text `platform` merged into its platform (--platform; resolved again, so that
+// a value out of range is an InputError naming the flag).
+pb::Scenario ScenarioOf(const std::string& path, int shots, const std::string& platform = "");
+
+// Adds --platform, the text of ScenarioOf's `platform`, to `cmd`.
+void AddPlatformOption(CLI::App& cmd, std::string& platform);
 
 // Adds `eval` (a network in a scenario, printed as JSON) to `app`.
 void AddEvalCommands(CLI::App& app, Command& chosen);

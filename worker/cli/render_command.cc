@@ -22,6 +22,7 @@ struct RenderOptions {
   std::string out;
   std::uint64_t seed = kDefaultSeed;
   int shots = 0;   // 0: the scenario's own
+  std::string platform;   // a pb::Platform's text merged into the scenario's
 };
 
 std::string FileName(const std::string& path) {
@@ -31,7 +32,7 @@ std::string FileName(const std::string& path) {
 
 int RunRender(const RenderOptions& options) {
   if (!PictureFormatOf(options.out)) throw InputError(options.out + ": a picture must be an .svg or .png file");
-  const pb::Scenario scenario = ScenarioOf(options.scenario, options.shots);
+  const pb::Scenario scenario = ScenarioOf(options.scenario, options.shots, options.platform);
   std::unique_ptr<Network> network = LoadNetwork(options.network);
   const RecordedEpisode episode = RecordEpisode(*network, scenario, options.seed, options.shots > 0, options.scenario);
   const PictureCaption caption = EpisodeCaption(scenario, episode, FileName(options.network), options.seed);
@@ -53,6 +54,7 @@ void AddRenderCommand(CLI::App& app, Command& chosen) {
                   "Number of shots, evaluated and drawn (goal scenarios only; default: the scenario's, "
                   "the first 10 drawn)")
       ->check(CLI::Range(1, 10000000));
+  AddPlatformOption(*cmd, render->platform);
   cmd->callback([render, &chosen] { chosen = [render] { return RunRender(*render); }; });
 }
 

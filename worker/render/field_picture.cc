@@ -154,13 +154,13 @@ void DrawTrails(cairo_t* cr, const std::vector<Trail>& trails, const Rgb& color,
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_MITER);
 }
 
-// The robot's pieces (sim::RobotShapes) at `pose`; `strength` 1 for the final pose, less
+// The robot's outline (sim::RobotOutline) at `pose`; `strength` 1 for the final pose, less
 // for a faint one.
 void DrawRobot(cairo_t* cr, const TrailPoint& pose, double strength) {
   cairo_save(cr);
   cairo_translate(cr, pose.x_mm, pose.y_mm);
   cairo_rotate(cr, pose.heading_deg * M_PI / 180);
-  for (const sim::Outline& shape : sim::RobotShapes()) Polygon(cr, shape.points_mm);
+  Polygon(cr, sim::RobotOutline());
   SetColor(cr, kRobotBody, 0.55 * strength);
   cairo_fill_preserve(cr);
   SetColor(cr, kRobotEdge, strength);

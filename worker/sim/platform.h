@@ -41,6 +41,11 @@ struct PlatformSettings {
   // to the interception point is on the line when it gets there. (Whether a displaced keeper
   // is back in goal is the scenario's own test, against the goal mouth.)
   double keeper_line_half_length_mm = field::kKeeperLineHalfLength;
+  // The robot's convex pieces in Box2D (sim/robot.h): the same outline either way. Eleven
+  // pieces were the platform's until two replaced them; they are kept to reproduce the
+  // figures measured with them and to measure against (cgnp-sim-bench).
+  enum class RobotBody { kTwoPieces, kElevenPieces };
+  RobotBody robot_body = RobotBody::kTwoPieces;
 
   bool operator==(const PlatformSettings&) const = default;
 };

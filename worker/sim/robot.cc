@@ -12,8 +12,9 @@ Outline Rect(double x0, double y0, double x1, double y1) {
   return Outline{{b2Vec2(x0, y0), b2Vec2(x1, y0), b2Vec2(x1, y1), b2Vec2(x0, y1)}};
 }
 
-// One scoop, on the side of the robot given by `sign` (+1 front, -1 back).
-void AddScoop(double sign, std::vector<Outline>& shapes) {
+// The eleven-piece decomposition's scoop on the side of the robot given by `sign` (+1 front,
+// -1 back): two prongs and three triangles around the pocket.
+void AddElevenPieceScoop(double sign, std::vector<Outline>& shapes) {
   using namespace robot;
   const double face = kBodyHalfLength, tip = kHalfSize, inner = kHalfSize - kProngWidth;
   auto p = [sign](double x, double y) { return b2Vec2(sign * x, y); };
@@ -27,16 +28,67 @@ void AddScoop(double sign, std::vector<Outline>& shapes) {
   shapes.push_back(Outline{{p(face, -inner), p(kPocketApex, 0), p(tip, -inner)}});
 }
 
+std::vector<Outline> ElevenPieces() {
+  std::vector<Outline> shapes = {
+      Rect(-robot::kBodyHalfLength, -robot::kHalfSize, robot::kBodyHalfLength, robot::kHalfSize)};
+  AddElevenPieceScoop(+1, shapes);
+  AddElevenPieceScoop(-1, shapes);
+  return shapes;
+}
+
+// The outline cut along the x axis, from one pocket's apex to the other's: two convex
+// hexagons, the fewest convex pieces of an outline with two reflex corners.
+std::vector<Outline> TwoPieces() {
+  using namespace robot;
+  const double tip = kHalfSize, inner = kHalfSize - kProngWidth, apex = kPocketApex;
+  std::vector<Outline> shapes;
+  for (double side : {1.0, -1.0})
+    shapes.push_back(Outline{{b2Vec2(apex, 0), b2Vec2(tip, side * inner), b2Vec2(tip, side * tip),
+                              b2Vec2(-tip, side * tip), b2Vec2(-tip, side * inner), b2Vec2(-apex, 0)}});
+  return shapes;
+}
+
+// Mass data of the pieces as drawn (not as Box2D stores them, each edge moved in by the
+// polygon radius), at density 1 in Box2D units; the inertia about the robot's origin.
+b2MassData OutlineMass(const std::vector<Outline>& shapes) {
+  b2MassData total{0, b2Vec2(0, 0), 0};
+  for (const Outline& shape : shapes) {
+    std::vector<b2Vec2> points;
+    for (const b2Vec2& p : shape.points_mm) points.push_back(ToUnits(p.x, p.y));
+    b2PolygonShape polygon;
+    polygon.Set(points.data(), static_cast<int32>(points.size()));
+    b2MassData piece;
+    polygon.ComputeMass(&piece, 1.0f);
+    total.center += piece.mass * piece.center;
+    total.mass += piece.mass;
+    total.I += piece.I;
+  }
+  total.center *= 1.0f / total.mass;
+  return total;
+}
+
 float HeadingRadians(double degrees) { return static_cast<float>(degrees * M_PI / 180.0); }
 
 }  // namespace
 
-std::vector<Outline> RobotShapes() {
-  std::vector<Outline> shapes = {
-      Rect(-robot::kBodyHalfLength, -robot::kHalfSize, robot::kBodyHalfLength, robot::kHalfSize)};
-  AddScoop(+1, shapes);
-  AddScoop(-1, shapes);
-  return shapes;
+std::vector<b2Vec2> RobotOutline() {
+  using namespace robot;
+  const double tip = kHalfSize, inner = kHalfSize - kProngWidth, apex = kPocketApex;
+  return {b2Vec2(apex, 0),     b2Vec2(tip, inner),   b2Vec2(tip, tip),   b2Vec2(-tip, tip),
+          b2Vec2(-tip, inner), b2Vec2(-apex, 0),     b2Vec2(-tip, -inner), b2Vec2(-tip, -tip),
+          b2Vec2(tip, -tip),   b2Vec2(tip, -inner)};
+}
+
+std::vector<Outline> RobotShapes(PlatformSettings::RobotBody body) {
+  return body == PlatformSettings::RobotBody::kElevenPieces ? ElevenPieces() : TwoPieces();
+}
+
+b2MassData RobotMassData(const PlatformSettings& platform) {
+  b2MassData mass = OutlineMass(RobotShapes(platform.robot_body));
+  const float scale = static_cast<float>(platform.robot_mass_kg) / mass.mass;
+  mass.mass *= scale;
+  mass.I *= scale;
+  return mass;
 }
 
 b2Body* CreateRobot(b2World& world, const Pose& pose, const PlatformSettings& platform,
@@ -46,7 +98,7 @@ b2Body* CreateRobot(b2World& world, const Pose& pose, const PlatformSettings& pl
   def.position = ToUnits(pose.x_mm, pose.y_mm);
   def.angle = HeadingRadians(pose.heading_deg);
   b2Body* body = world.CreateBody(&def);
-  for (const Outline& shape : RobotShapes()) {
+  for (const Outline& shape : RobotShapes(platform.robot_body)) {
     const b2PolygonShape polygon = ToBox2dPolygon(shape);
     b2FixtureDef fixture;
     fixture.shape = &polygon;
@@ -55,13 +107,20 @@ b2Body* CreateRobot(b2World& world, const Pose& pose, const PlatformSettings& pl
     fixture.userData.pointer = user_data;
     body->CreateFixture(&fixture);
   }
-  // Scale density 1 to the platform's mass, keeping the shape's inertia.
-  b2MassData mass;
-  body->GetMassData(&mass);
-  const float scale = static_cast<float>(platform.robot_mass_kg) / mass.mass;
-  mass.mass *= scale;
-  mass.I *= scale;
-  body->SetMassData(&mass);
+  if (platform.robot_body == PlatformSettings::RobotBody::kElevenPieces) {
+    // As before the two-piece body: density 1 over the pieces as Box2D stores them (each
+    // 1 mm smaller all round, which drops the thin prongs' share), scaled to the platform's
+    // mass: 10% less inertia than the outline's.
+    b2MassData mass;
+    body->GetMassData(&mass);
+    const float scale = static_cast<float>(platform.robot_mass_kg) / mass.mass;
+    mass.mass *= scale;
+    mass.I *= scale;
+    body->SetMassData(&mass);
+  } else {
+    const b2MassData mass = RobotMassData(platform);
+    body->SetMassData(&mass);
+  }
   return body;
 }
 

@@ -16,10 +16,19 @@ struct Pose {
   double x_mm = 0, y_mm = 0, heading_deg = 0;
 };
 
-// The robot's convex pieces in its own frame (mm, x forward): the 55 x 75 main body, and a
-// scoop on the front and on the back, each of two side rectangles (prongs) and three
-// triangles that make a V-shaped pocket between them (thesis Section 5.1, Figure 5.4).
-std::vector<Outline> RobotShapes();
+// The robot's outline in its own frame (mm, x forward), counter-clockwise: a 75 x 75 square
+// with a V-shaped pocket in the front and the back between two 10 mm prongs, reaching in to
+// x = +-30 (thesis Section 5.1, Figure 5.4: a 55 x 75 main body and a scoop on either end).
+std::vector<b2Vec2> RobotOutline();
+
+// The outline's convex pieces, as the platform's `robot_body` says: two hexagons (the
+// default), or the eleven pieces of the platform before them (the main body, and per scoop two
+// prongs and three pocket triangles), which cost Box2D more for the same outline.
+std::vector<Outline> RobotShapes(PlatformSettings::RobotBody body);
+
+// The two-piece robot's mass data: the platform's mass spread evenly over the outline, its
+// centre, and its inertia about the robot's origin (in Box2D units).
+b2MassData RobotMassData(const PlatformSettings& platform);
 
 // Adds a robot to `world` at `pose`, with the platform's mass. `user_data` goes on every
 // fixture (the world's collision filter reads it).
