@@ -108,8 +108,8 @@ TEST(TrainingConfigTest, ConfirmationSeedsAreApartFromTheTrainingsAndShotsNeedAS
   EXPECT_EQ(RefusalOf(config("target_rotation", "target_rotation", "seeds: [11]")), "");
 }
 
-// dispatch.shot_slices (shot_slicing.h): K or auto for target pursuit; the keeper, rotation
-// and goal defending refuse it naming the file, the setting and why.
+// dispatch.shot_slices (shot_slicing.h): K or auto for target pursuit and goal defending; the
+// keeper and rotation refuse it naming the file, the setting and why.
 TEST(TrainingConfigTest, ShotSlicesAreForScenariosWithIndependentRunsOnly) {
   TempDir dir;
   // A config of scenario `stage` (its file in configs/scenarios/) with `dispatch { ... }`.
@@ -127,7 +127,9 @@ TEST(TrainingConfigTest, ShotSlicesAreForScenariosWithIndependentRunsOnly) {
   EXPECT_NE(RefusalOf(config("pursuit", "shot_slices: 0")).find("dispatch.shot_slices: must be 1..256"), std::string::npos)
       << RefusalOf(config("pursuit", "shot_slices: 0"));
   EXPECT_NE(RefusalOf(config("pursuit", "shot_slices: 257")).find("dispatch.shot_slices"), std::string::npos);
-  for (const char* stage : {"keeper", "rotation", "defending"}) {
+  EXPECT_EQ(ShotSlices(LoadTrainingPlan(config("defending", "shot_slices: 5"), "", std::nullopt).config.dispatch()), 5);
+  EXPECT_EQ(RefusalOf(config("defending", "shot_slices_auto: true")), "");
+  for (const char* stage : {"keeper", "rotation"}) {
     const std::string message = RefusalOf(config(stage, "shot_slices: 2"));
     EXPECT_NE(message.find(std::string(stage) + ".textproto: dispatch.shot_slices: "), std::string::npos) << message;
     EXPECT_NE(message.find("cannot be evaluated in slices"), std::string::npos) << message;

@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <fstream>
@@ -309,8 +310,13 @@ TEST_F(DashboardTest, TheRunsPageRendersTheTableInAHeadlessBrowser) {
   EXPECT_NE(page.find("<tr data-id=\"folder/smoke\"><td><a href=\"/run?id=folder%2Fsmoke\">smoke</a></td>"),
             std::string::npos)
       << page;
-  EXPECT_NE(page.find("<td class=\"num\">4 + 2 hc</td><td class=\"num\">2.59389</td><td class=\"num\">396</td>"),
-            std::string::npos);   // generation, best_fitness to 6 digits, evaluations
+  // Generation, best_fitness to 6 significant digits (JavaScript's toPrecision(6)), evaluations.
+  const json summary = json::parse(ReadText(SourcePath("tests/data/golden/smoke/summary.json")));
+  const double best = summary["best_fitness"].get<double>();
+  char cells[160];
+  std::snprintf(cells, sizeof cells, "<td class=\"num\">4 + 2 hc</td><td class=\"num\">%.*f</td><td class=\"num\">%d</td>",
+                std::max(0, 5 - static_cast<int>(std::floor(std::log10(best)))), best, summary["evaluations"].get<int>());
+  EXPECT_NE(page.find(cells), std::string::npos) << cells;
   EXPECT_NE(page.find("<td class=\"status done\">done</td>"), std::string::npos);
 }
 

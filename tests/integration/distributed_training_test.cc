@@ -343,6 +343,28 @@ TEST_F(DistributedTrainingTest, ASlicedRunEqualsTheUnslicedOneAndItsLiarIsCaught
   EXPECT_TRUE(FileContains(log, "worker liar quarantined"));
 }
 
+// Goal Defending plays every shot in a world of its own, so it slices too: a 30-shot run cut
+// into 7 slices per evaluation on two worker processes gives the unsliced in-process outputs.
+TEST_F(DistributedTrainingTest, ASlicedGoalDefendingRunEqualsTheUnslicedOne) {
+  const std::string config = dir_ / "defending.textproto";
+  std::ofstream(config) << "name: \"sliced_defending\"\n"
+                        << "network: \"" << SourcePath("configs/networks/goal_defending.textproto") << "\"\n"
+                        << "scenario: \"" << SourcePath("configs/scenarios/smoke_goal_defending.textproto") << "\"\n"
+                        << "seed: 5 evaluation_seed: 2\n"
+                        << "ga { population: 6 generations: 2 }\n"
+                        << "hill_climbing { max_rounds: 1 }\n"
+                        << "dispatch { reassign_bound_s: 1 no_worker_timeout_s: 60 }\n";
+  Process worker1(WorkerCommand(Domain(), {"--worker-id", "w1"}), dir_ / "w1.log");
+  Process worker2(WorkerCommand(Domain(), {"--worker-id", "w2"}), dir_ / "w2.log");
+  const std::string out = dir_ / "dds", log = dir_ / "coordinator.log";
+  Process coordinator(TrainCommand(config, out, Domain(), {"--shot-slices", "7"}), log);
+  ASSERT_EQ(coordinator.Wait(seconds(120)), 0) << ReadText(log);
+  ExpectSameOutputs(ReadOutputs(out), InProcess(config, dir_, "sliced_defending"));
+  const nlohmann::json dispatch = Summary(out)["dispatch"];
+  EXPECT_GT(dispatch["sliced_tasks"], 0);
+  EXPECT_EQ(dispatch["shot_slices"].get<std::uint64_t>(), 7 * dispatch["sliced_tasks"].get<std::uint64_t>());
+}
+
 TEST_F(DistributedTrainingTest, AVerifyFractionOutsideZeroToOneIsRefused) {
   Process coordinator(TrainCommand(WriteConfig(dir_, "bad"), dir_ / "out", Domain(), {"--verify-fraction", "1.5"}),
                       dir_ / "coordinator.log");

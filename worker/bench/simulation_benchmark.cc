@@ -2,7 +2,8 @@
 // variables and objectives cost on top of bare Box2D.
 //
 // For each scenario (its default config in configs/scenarios/, its reference network, seed
-// kDefaultSeed) three benchmarks run:
+// kDefaultSeed) and each robot body (sim/robot.h: two pieces, and eleven with the suffix
+// /ElevenPieces) three benchmarks run:
 //
 //   Full/<Scenario>      cgnp::Evaluate(network, scenario, kDefaultSeed): everything an
 //                        evaluation does (world set-up, network copies and executions, sensor
@@ -17,8 +18,9 @@
 //                        same order, each ending after exactly as many steps as the full run's
 //                        (its first touch or the time limit). Where the scenario changes the
 //                        world between steps, the bare run makes the same change at the same
-//                        step: it places the keeper and the ball for every shot
-//                        (cgnp::DrawShots, sim::PlaceBall), holds the ball through the keeper
+//                        step: it places the ball for every shot (cgnp::DrawShots,
+//                        sim::PlaceBall), plays every Goal Defending shot in a new world with
+//                        the keeper at its start, holds the ball through the keeper
 //                        scenario's displacement grace and ends every shot after exactly as
 //                        many steps as the full run's shot took. So it does the very same
 //                        physics work: before timing, one replay is checked to end every
@@ -50,8 +52,10 @@
 // CPU time (benchmark::Counter::kIsRate); "s/robot_step" is the inverse rate.
 //
 // After Google Benchmark's own output the program prints a table of the runs per scenario
-// and the overhead full/bare - 1 from this run's measurements (CPU time per evaluation), and
-// the evaluations per second of the 1000-shot Goal Defending scenario with the Pong keeper.
+// and the overhead full/bare - 1 from this run's measurements (CPU time per evaluation), the
+// two bodies' CPU per robot-step against each other (target: two pieces at most 0.8 x eleven,
+// or the floor, the two-piece bare step), and the evaluations per second of the 1000-shot
+// Goal Defending scenario with the Pong keeper.
 //
 // Without --benchmark_min_time the program uses 0.5 s per benchmark (a whole run takes
 // well under a minute on two cores); pass any Google Benchmark flag to change it, e.g.
@@ -278,6 +282,7 @@ struct Case {
   std::vector<sim::Pose> rotation_starts;
   std::vector<Wheels> rotation_wheels;     // [step * robots + robot]
   sim::Pose keeper_start;
+  std::vector<sim::Pose> defending_starts;   // Goal Defending: the keeper's start of every shot
   std::vector<BareShot> shots;
   std::vector<Wheels> keeper_wheels;       // per step, shots and holds in order
   // The full run's bodies at the end of every pursuit run, rotation or shot (bare replays
@@ -407,6 +412,7 @@ void BuildShots(Case& c, ScheduleRecorder& rec, const pb::ShotDistribution& dist
 void BuildDefending(Case& c, ScheduleRecorder& rec) {
   const pb::GoalDefending& g = c.scenario.goal_defending();
   c.keeper_start = DefendingKeeperStart(PlatformOf(c.scenario));
+  c.defending_starts = DefendingKeeperStarts(c.scenario, kDefaultSeed);
   BuildShots(c, rec, g.shot(), g.shots(), std::vector<std::optional<sim::Pose>>(g.shots()), 0, /*cuts=*/true);
 }
 
@@ -464,30 +470,39 @@ long BareRotation(const Case& c, Drive drive, const EndCheck* check) {
   return c.world_steps;
 }
 
-long BareGoal(const Case& c, Drive drive, const EndCheck* check, bool reset_keeper) {
-  sim::SoccerWorld world(c.platform);
-  world.AddRobot(c.keeper_start);
-  world.AddBall(0, 0, /*sensor=*/false, 0);
-  world.SetWheels(0, kSpinLeft, kSpinRight);
+// A world with the keeper at `start` and the ball, the wheels at the spin command.
+std::unique_ptr<sim::SoccerWorld> GoalWorld(const Case& c, const sim::Pose& start) {
+  auto world = std::make_unique<sim::SoccerWorld>(c.platform);
+  world->AddRobot(start);
+  world->AddBall(0, 0, /*sensor=*/false, 0);
+  world->SetWheels(0, kSpinLeft, kSpinRight);
+  return world;
+}
+
+// `fresh_world_per_shot`: Goal Defending, whose every shot starts in a new world with the
+// keeper at its start (checked after each); else the keeper, one world throughout.
+long BareGoal(const Case& c, Drive drive, const EndCheck* check, bool fresh_world_per_shot) {
+  std::unique_ptr<sim::SoccerWorld> world = GoalWorld(c, c.keeper_start);
   const Wheels* wheels = c.keeper_wheels.data();
   long steps = 0;
-  for (const BareShot& b : c.shots) {
-    if (reset_keeper) sim::PlaceRobot(world.robot(0), c.keeper_start);
-    if (b.hold_steps > 0) sim::PlaceRobot(world.robot(0), b.displaced);
+  for (size_t k = 0; k < c.shots.size(); ++k) {
+    const BareShot& b = c.shots[k];
+    if (fresh_world_per_shot) world = GoalWorld(c, c.defending_starts[k]);
+    if (b.hold_steps > 0) sim::PlaceRobot(world->robot(0), b.displaced);
     for (long i = 0; i < b.hold_steps; ++i, ++wheels) {
-      sim::PlaceBall(world.ball(0), b.shot.x, b.shot.y, 0, 0);
-      if (drive == Drive::kReplay) world.SetWheels(0, wheels->first, wheels->second);
-      world.Step();
+      sim::PlaceBall(world->ball(0), b.shot.x, b.shot.y, 0, 0);
+      if (drive == Drive::kReplay) world->SetWheels(0, wheels->first, wheels->second);
+      world->Step();
     }
-    sim::PlaceBall(world.ball(0), b.shot.x, b.shot.y, b.shot.vx, b.shot.vy);
+    sim::PlaceBall(world->ball(0), b.shot.x, b.shot.y, b.shot.vx, b.shot.vy);
     for (long i = 0; i < b.play_steps; ++i, ++wheels) {
-      if (drive == Drive::kReplay) world.SetWheels(0, wheels->first, wheels->second);
-      world.Step();
+      if (drive == Drive::kReplay) world->SetWheels(0, wheels->first, wheels->second);
+      world->Step();
     }
     steps += b.hold_steps + b.play_steps;
-    if (check && reset_keeper) (*check)(world, 1);   // Goal Defending: after every shot
+    if (check && fresh_world_per_shot) (*check)(*world, 1);   // Goal Defending: after every shot
   }
-  if (check && !reset_keeper) (*check)(world, 1);    // the keeper: at the end
+  if (check && !fresh_world_per_shot) (*check)(*world, 1);    // the keeper: at the end
   return steps;
 }
 
@@ -495,8 +510,8 @@ long RunBare(const Case& c, Drive drive, const EndCheck* check = nullptr) {
   switch (c.info->kind) {
     case Kind::kPursuit: return BarePursuit(c, drive, check);
     case Kind::kRotation: return BareRotation(c, drive, check);
-    case Kind::kDefending: return BareGoal(c, drive, check, /*reset_keeper=*/true);
-    case Kind::kKeeper: return BareGoal(c, drive, check, /*reset_keeper=*/false);
+    case Kind::kDefending: return BareGoal(c, drive, check, /*fresh_world_per_shot=*/true);
+    case Kind::kKeeper: return BareGoal(c, drive, check, /*fresh_world_per_shot=*/false);
   }
   return 0;
 }

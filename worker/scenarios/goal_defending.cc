@@ -1,10 +1,12 @@
 // Goal Defending (thesis Section 7.3): the keeper starts in the middle of the left goal area
 // facing north (or near it, with a start spread) and is reset, network and all, before every
-// shot. Scored by Eq. 7.3.
+// shot, each shot in a world of its own. Scored by Eq. 7.3.
 #include "scenarios/goal_defending.h"
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "scenarios/scenario_config.h"
@@ -12,6 +14,7 @@
 #include "scenarios/shot_scenarios.h"
 #include "sim/geometry.h"
 #include "sim/sensors.h"
+#include "util/input_error.h"
 #include "util/number_text.h"
 #include "util/random.h"
 
@@ -47,33 +50,87 @@ std::vector<sim::Pose> DefendingKeeperStarts(const pb::Scenario& scenario, std::
 
 namespace {
 
-Evaluation RunGoalDefending(const Network* network, const pb::Scenario& scenario, std::uint64_t seed,
-                            EpisodeRecorder* recorder) {
-  const pb::GoalDefending& g = scenario.goal_defending();
+// What a shot leaves for the score (shot_blocks.h): its ShotTotals, in the order below.
+// Every shot is played in a world of its own, with the network reset and its control steps
+// counted from the shot's first step, so a shot's record depends on nothing but the shot,
+// and the evaluation sums the records in shot order whether they come from one call or many.
+constexpr size_t kShotRecordWidth = 11;
+
+void AppendRecord(const ShotTotals& t, std::vector<double>& records) {
+  records.insert(records.end(), {static_cast<double>(t.saves), static_cast<double>(t.goals),
+                                 static_cast<double>(t.timeouts), static_cast<double>(t.touched_then_scored),
+                                 t.saved_distance_sum_mm, static_cast<double>(t.iterations),
+                                 t.intercept_distance_sum_mm, t.line_distance_sum_mm, t.north_angle_sum_deg,
+                                 t.seconds_in_goal, t.seconds_in_front});
+}
+
+void AddRecord(const double* v, ShotTotals& t) {
+  ++t.shots;
+  t.saves += static_cast<int>(v[0]);
+  t.goals += static_cast<int>(v[1]);
+  t.timeouts += static_cast<int>(v[2]);
+  t.touched_then_scored += static_cast<int>(v[3]);
+  t.saved_distance_sum_mm += v[4];
+  t.iterations += std::lround(v[5]);
+  t.intercept_distance_sum_mm += v[6];
+  t.line_distance_sum_mm += v[7];
+  t.north_angle_sum_deg += v[8];
+  t.seconds_in_goal += v[9];
+  t.seconds_in_front += v[10];
+}
+
+// One shot from `start` in a fresh world; `keeper` (null: no keeper) is reset first.
+ShotTotals PlayShot(Network* keeper, const pb::Scenario& scenario, const Shot& shot, const sim::Pose& start,
+                    EpisodeRecorder* recorder) {
   sim::SoccerWorld world(PlatformOf(scenario));
-  const std::vector<sim::Pose> starts = DefendingKeeperStarts(scenario, seed);
-  std::unique_ptr<Controller> keeper;
-  if (network) world.AddRobot(DefendingKeeperStart(world.platform()));
+  std::optional<Controller> controller;
+  if (keeper) world.AddRobot(start);
   world.AddBall(0, 0, /*sensor=*/false, 0);
-  if (network) keeper = std::make_unique<Controller>(*network, world, 0, 0);
+  if (keeper) controller.emplace(keeper, world, 0, 0);
   ShotTotals totals;
-  ShotPlayer player(world, keeper.get(), g.shot(), 0, totals, recorder);
+  ShotPlayer player(world, controller ? &*controller : nullptr, scenario.goal_defending().shot(), 0, totals, recorder);
+  player.Play(shot);
+  if (recorder) recorder->Cut();
+  return totals;
+}
+
+// The records of shots [block.begin, block.end).
+std::vector<double> DefendingRecords(const Network* network, const pb::Scenario& scenario, std::uint64_t seed,
+                                     const ShotBlock& block, EpisodeRecorder* recorder) {
+  const pb::GoalDefending& g = scenario.goal_defending();
+  if (block.begin < 0 || block.end > g.shots() || block.begin >= block.end)
+    throw InputError("goal defending: shots " + std::to_string(block.begin) + ".." + std::to_string(block.end) +
+                     " are not a block of its " + std::to_string(g.shots()) + " shots");
+  const std::vector<sim::Pose> starts = DefendingKeeperStarts(scenario, seed);
   const std::vector<Shot> shots = DrawShots(g.shot(), g.shots(), Random::Derive(seed, kShotStream));
-  for (size_t k = 0; k < shots.size(); ++k) {
-    const Shot& shot = shots[k];
-    if (keeper) {
-      sim::PlaceRobot(world.robot(0), starts[k]);
-      world.SetWheels(0, 0, 0);
-      keeper->Reset();
-    }
-    player.Play(shot);
-    if (recorder) recorder->Cut();
-  }
+  std::optional<Network> copy;   // one copy, reset for every shot
+  if (network) copy.emplace(*network);
+  std::vector<double> records;
+  records.reserve(kShotRecordWidth * block.size());
+  for (int k = block.begin; k < block.end; ++k)
+    AppendRecord(PlayShot(copy ? &*copy : nullptr, scenario, shots[k], starts[k], recorder), records);
+  return records;
+}
+
+Evaluation ReduceDefending(const pb::Scenario& scenario, const std::vector<double>& records) {
+  const size_t shots = static_cast<size_t>(scenario.goal_defending().shots());
+  if (records.size() != kShotRecordWidth * shots)
+    throw InputError("goal defending: " + std::to_string(records.size()) + " record values for " +
+                     std::to_string(shots) + " shots of " + std::to_string(kShotRecordWidth));
+  ShotTotals totals;
+  totals.touched_then_scored_measured = scenario.goal_defending().shot().outcome_rule() == pb::ShotDistribution::STRICT;
+  for (size_t k = 0; k < shots; ++k) AddRecord(&records[kShotRecordWidth * k], totals);
   Evaluation e;
   e.fitness = ScoreGoalDefending(totals);
   e.metrics = ShotMetrics(totals);
   e.metrics[defending_metric::kSavedDistanceSum] = totals.saved_distance_sum_mm;
   return e;
+}
+
+Evaluation RunGoalDefending(const Network* network, const pb::Scenario& scenario, std::uint64_t seed,
+                            EpisodeRecorder* recorder) {
+  const ShotBlock every_shot{0, scenario.goal_defending().shots()};
+  return ReduceDefending(scenario, DefendingRecords(network, scenario, seed, every_shot, recorder));
 }
 
 void Resolve(pb::Scenario& s, const Resolver& r) {
@@ -112,8 +169,10 @@ ScenarioType MakeType() {
   type.kind_case = pb::Scenario::kGoalDefending;
   type.name = "goal_defending";
   type.run = &RunGoalDefending;
-  type.not_sliced =
-      "its shots share one world, and its objective sums per-step quantities over every shot into running totals";
+  type.run_block = [](const Network* network, const pb::Scenario& s, std::uint64_t seed, const ShotBlock& block) {
+    return DefendingRecords(network, s, seed, block, nullptr);
+  };
+  type.reduce_blocks = &ReduceDefending;
   type.resolve = &Resolve;
   type.size = [](const pb::Scenario& s) { return ScenarioSize{shot_metric::kShots, s.goal_defending().shots()}; };
   type.set_shots = [](pb::Scenario& s, int shots) { s.mutable_goal_defending()->set_shots(shots); };

@@ -15,13 +15,10 @@ namespace cgnp {
 // Evaluations in slices (task/shot_block.h). A scenario can be sliced when its runs are
 // independent: each run plays in a world of its own with the network reset, and its
 // objective is computed from per-run records, so runs [begin, end) evaluated alone measure
-// what they measure inside the whole evaluation. Today that is target pursuit only:
+// what they measure inside the whole evaluation. Target pursuit (a run per start, heading
+// and ball) and goal defending (a run per shot) can; the others cannot:
 //   - target rotation plays every robot in one shared world;
-//   - the keeper is never reset between shots;
-//   - goal defending resets the keeper before each shot, but in one world that lives
-//     through every shot (Box2D's contacts and broadphase carry over), and its objective
-//     sums per-step quantities over all shots into running totals (ShotTotals), whose
-//     rounding a sum of per-shot totals would not reproduce.
+//   - the keeper is never reset between shots.
 
 // Whether `scenario` (resolved) can be sliced.
 bool HasIndependentRuns(const pb::Scenario& scenario);

@@ -39,9 +39,8 @@ bool BallCannotScore(const sim::SoccerWorld& world, bool with_keeper, long steps
 // a shot the keeper touches ends by the distribution's outcome rule:
 //  - THESIS (Section 7.3.1): a save at the first touch; touched_then_scored is not measured.
 //    Following the ball unseen after the save would be needed, and it changes the world the
-//    next shot starts from: the keeper scenario is never reset, and even in Goal Defending,
-//    reset before every shot, Box2D's broad phase and contacts remember the extra steps
-//    (measured: the same outcomes, fitness changed in the 7th digit), so it is not done.
+//    next shot starts from in the keeper scenario, which is never reset (Goal Defending plays
+//    every shot in a world of its own), so it is not done.
 //  - STRICT: play goes on and is scored; a goal before the time limit is a goal, anything
 //    else a save (at the first touch's closest distance). The shot stops early once
 //    BallCannotScore: the outcome is then settled.
