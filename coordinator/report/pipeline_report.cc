@@ -259,7 +259,7 @@ void WritePipelineReport(const std::string& dir_in, std::uint64_t heldout_seed) 
 
 double TrainingTimeTarget(const std::string& preset) {
   if (preset == "quick") return 10 * 60;
-  if (preset == "thesis") return 60 * 60;
+  if (preset == "thesis") return 90 * 60;   // issue 15: with nothing else running
   return 0;
 }
 

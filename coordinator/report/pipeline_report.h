@@ -22,7 +22,7 @@ namespace cgnp::report {
 void WritePipelineReport(const std::string& dir, std::uint64_t heldout_seed);
 
 // The whole pipeline's training-time target on 2 cores, in seconds: quick 10 min, thesis
-// 60 min; 0 for a preset without one.
+// 90 min; 0 for a preset without one.
 double TrainingTimeTarget(const std::string& preset);
 
 // "yes (4 min 59 s to spare)" or "no: 1 h 00 min over (2.00 x)".

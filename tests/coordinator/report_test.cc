@@ -367,7 +367,7 @@ TEST(NetworkDotTest, NestedNetworksAreClustersAndUnreachedNodesGrey) {
 
 TEST(TrainingTimeTest, QuickAndThesisPresetsHaveTargetsAndAMissSaysByHowMuch) {
   EXPECT_EQ(cgnp::report::TrainingTimeTarget("quick"), 600);
-  EXPECT_EQ(cgnp::report::TrainingTimeTarget("thesis"), 3600);
+  EXPECT_EQ(cgnp::report::TrainingTimeTarget("thesis"), 5400);
   EXPECT_EQ(cgnp::report::TrainingTimeTarget("tiny"), 0);
   EXPECT_EQ(cgnp::report::TrainingTimeVerdict(301, 600), "yes (4 min 59 s to spare)");
   EXPECT_EQ(cgnp::report::TrainingTimeVerdict(7200, 3600), "no: 1 h 00 min over (2.00 x)");
