@@ -37,15 +37,14 @@ std::vector<Outline> ElevenPieces() {
 }
 
 // The outline cut along the x axis, from one pocket's apex to the other's: two convex
-// hexagons, the fewest convex pieces of an outline with two reflex corners.
+// hexagons, the fewest convex pieces of an outline with two reflex corners. RobotOutline's
+// first six corners are the left half (y >= 0), its last five and first the right half.
 std::vector<Outline> TwoPieces() {
-  using namespace robot;
-  const double tip = kHalfSize, inner = kHalfSize - kProngWidth, apex = kPocketApex;
-  std::vector<Outline> shapes;
-  for (double side : {1.0, -1.0})
-    shapes.push_back(Outline{{b2Vec2(apex, 0), b2Vec2(tip, side * inner), b2Vec2(tip, side * tip),
-                              b2Vec2(-tip, side * tip), b2Vec2(-tip, side * inner), b2Vec2(-apex, 0)}});
-  return shapes;
+  const std::vector<b2Vec2> outline = RobotOutline();
+  Outline left{{outline.begin(), outline.begin() + 6}};
+  Outline right{{outline.begin() + 5, outline.end()}};
+  right.points_mm.push_back(outline[0]);
+  return {left, right};
 }
 
 // Mass data of the pieces as drawn (not as Box2D stores them, each edge moved in by the
