@@ -47,6 +47,12 @@ b2PolygonShape ToBox2dPolygon(const Outline& outline) {
   return polygon;
 }
 
+std::vector<b2PolygonShape> ToBox2dPolygons(const std::vector<Outline>& outlines) {
+  std::vector<b2PolygonShape> polygons;
+  for (const Outline& outline : outlines) polygons.push_back(ToBox2dPolygon(outline));
+  return polygons;
+}
+
 std::vector<Outline> WallShapes() {
   using namespace field;
   const double outer_x = kHalfLength + kGoalDepth + kWallThickness;
@@ -75,8 +81,9 @@ b2Body* CreateWalls(b2World& world) {
   b2BodyDef def;
   def.type = b2_staticBody;
   b2Body* walls = world.CreateBody(&def);
-  for (const Outline& shape : WallShapes()) {
-    const b2PolygonShape polygon = ToBox2dPolygon(shape);
+  // Built once: every pursuit run and every Goal Defending shot makes a world.
+  static const std::vector<b2PolygonShape> polygons = ToBox2dPolygons(WallShapes());
+  for (const b2PolygonShape& polygon : polygons) {
     b2FixtureDef fixture;
     fixture.shape = &polygon;
     fixture.friction = 0.1f;

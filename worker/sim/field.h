@@ -16,6 +16,8 @@ struct Outline {
 // inset by Box2D's polygon skin (b2_polygonRadius, 1 mm here), which Box2D adds back around
 // every polygon, so that contact happens at the drawn outline. `outline` must be convex.
 b2PolygonShape ToBox2dPolygon(const Outline& outline);
+// ToBox2dPolygon of each outline, in order.
+std::vector<b2PolygonShape> ToBox2dPolygons(const std::vector<Outline>& outlines);
 
 // The twelve static shapes of the wall (thesis Figure 5.3): four border rectangles (north,
 // south, and behind each goal), four rectangles forming the goals' sides and the end walls

@@ -66,6 +66,14 @@ b2MassData OutlineMass(const std::vector<Outline>& shapes) {
   return total;
 }
 
+// The pieces of `body` as Box2D polygons, built once (they never change).
+const std::vector<b2PolygonShape>& RobotPolygons(PlatformSettings::RobotBody body) {
+  using Body = PlatformSettings::RobotBody;
+  static const std::vector<b2PolygonShape> two = ToBox2dPolygons(RobotShapes(Body::kTwoPieces));
+  static const std::vector<b2PolygonShape> eleven = ToBox2dPolygons(RobotShapes(Body::kElevenPieces));
+  return body == Body::kElevenPieces ? eleven : two;
+}
+
 float HeadingRadians(double degrees) { return static_cast<float>(degrees * M_PI / 180.0); }
 
 }  // namespace
@@ -83,7 +91,8 @@ std::vector<Outline> RobotShapes(PlatformSettings::RobotBody body) {
 }
 
 b2MassData RobotMassData(const PlatformSettings& platform) {
-  b2MassData mass = OutlineMass(RobotShapes(platform.robot_body));
+  static const b2MassData outline = OutlineMass(RobotShapes(PlatformSettings::RobotBody::kTwoPieces));
+  b2MassData mass = outline;
   const float scale = static_cast<float>(platform.robot_mass_kg) / mass.mass;
   mass.mass *= scale;
   mass.I *= scale;
@@ -97,8 +106,7 @@ b2Body* CreateRobot(b2World& world, const Pose& pose, const PlatformSettings& pl
   def.position = ToUnits(pose.x_mm, pose.y_mm);
   def.angle = HeadingRadians(pose.heading_deg);
   b2Body* body = world.CreateBody(&def);
-  for (const Outline& shape : RobotShapes(platform.robot_body)) {
-    const b2PolygonShape polygon = ToBox2dPolygon(shape);
+  for (const b2PolygonShape& polygon : RobotPolygons(platform.robot_body)) {
     b2FixtureDef fixture;
     fixture.shape = &polygon;
     fixture.density = 1.0f;
