@@ -80,27 +80,25 @@ void AddRecord(const double* v, ShotTotals& t) {
 }
 
 // One shot from `start` in a fresh world; `keeper` (null: no keeper) is reset first.
-ShotTotals PlayShot(Network* keeper, const pb::Scenario& scenario, const Shot& shot, const sim::Pose& start,
-                    EpisodeRecorder* recorder) {
-  sim::SoccerWorld world(PlatformOf(scenario));
+ShotTotals PlayShot(Network* keeper, const sim::PlatformSettings& platform, const pb::ShotDistribution& distribution,
+                    const Shot& shot, const sim::Pose& start, EpisodeRecorder* recorder) {
+  sim::SoccerWorld world(platform);
   std::optional<Controller> controller;
   if (keeper) world.AddRobot(start);
   world.AddBall(0, 0, /*sensor=*/false, 0);
   if (keeper) controller.emplace(keeper, world, 0, 0);
   ShotTotals totals;
-  ShotPlayer player(world, controller ? &*controller : nullptr, scenario.goal_defending().shot(), 0, totals, recorder);
+  ShotPlayer player(world, controller ? &*controller : nullptr, distribution, 0, totals, recorder);
   player.Play(shot);
   if (recorder) recorder->Cut();
   return totals;
 }
 
-// The records of shots [block.begin, block.end).
+// The records of shots [block.begin, block.end) (a block of the shots: EvaluateBlock checks).
 std::vector<double> DefendingRecords(const Network* network, const pb::Scenario& scenario, std::uint64_t seed,
                                      const ShotBlock& block, EpisodeRecorder* recorder) {
   const pb::GoalDefending& g = scenario.goal_defending();
-  if (block.begin < 0 || block.end > g.shots() || block.begin >= block.end)
-    throw InputError("goal defending: shots " + std::to_string(block.begin) + ".." + std::to_string(block.end) +
-                     " are not a block of its " + std::to_string(g.shots()) + " shots");
+  const sim::PlatformSettings platform = PlatformOf(scenario);
   const std::vector<sim::Pose> starts = DefendingKeeperStarts(scenario, seed);
   const std::vector<Shot> shots = DrawShots(g.shot(), g.shots(), Random::Derive(seed, kShotStream));
   std::optional<Network> copy;   // one copy, reset for every shot
@@ -108,7 +106,7 @@ std::vector<double> DefendingRecords(const Network* network, const pb::Scenario&
   std::vector<double> records;
   records.reserve(kShotRecordWidth * block.size());
   for (int k = block.begin; k < block.end; ++k)
-    AppendRecord(PlayShot(copy ? &*copy : nullptr, scenario, shots[k], starts[k], recorder), records);
+    AppendRecord(PlayShot(copy ? &*copy : nullptr, platform, g.shot(), shots[k], starts[k], recorder), records);
   return records;
 }
 

@@ -34,7 +34,13 @@ int IndependentRunCount(const pb::Scenario& scenario) { return SliceableTypeOf(s
 
 std::vector<double> EvaluateBlock(const Network* network, const pb::Scenario& scenario, std::uint64_t seed,
                                   const ShotBlock& block) {
-  return SliceableTypeOf(scenario).run_block(network, scenario, seed, block);
+  const ScenarioType& type = SliceableTypeOf(scenario);
+  const ScenarioSize size = type.size(scenario);
+  if (block.begin < 0 || block.end > size.count || block.begin >= block.end)
+    throw InputError(type.name + ": " + size.unit + " " + std::to_string(block.begin) + ".." +
+                     std::to_string(block.end) + " are not a block of its " + std::to_string(size.count) + " " +
+                     size.unit);
+  return type.run_block(network, scenario, seed, block);
 }
 
 Evaluation ReduceBlocks(const pb::Scenario& scenario, const std::vector<double>& records) {

@@ -98,15 +98,13 @@ int RunsPerTest(const pb::TargetPursuit& p) { return p.columns() * p.rows() * p.
 // reset, so a run's record depends on nothing but the run.
 constexpr size_t kRecordWidth = 5;
 
-// The records of runs [block.begin, block.end) (all tests' runs numbered in play order).
+// The records of runs [block.begin, block.end) (all tests' runs numbered in play order; a
+// block of the runs: EvaluateBlock checks).
 std::vector<double> PursuitRecords(const Network* network, const pb::Scenario& scenario, std::uint64_t seed,
                                    const ShotBlock& block, EpisodeRecorder* recorder) {
   if (!network) throw InputError("target pursuit needs a network");
   const pb::TargetPursuit& p = scenario.target_pursuit();
   const int per_test = RunsPerTest(p);
-  if (block.begin < 0 || block.end > per_test * p.ball_positions() || block.begin >= block.end)
-    throw InputError("target pursuit: runs " + std::to_string(block.begin) + ".." + std::to_string(block.end) +
-                     " are not a block of its " + std::to_string(per_test * p.ball_positions()) + " runs");
   const sim::PlatformSettings platform = PlatformOf(scenario);
   const long limit = std::lround(p.time_limit_s() / sim::kStepSeconds);
   // The largest turn the robot can make in one step, in degrees: both wheels at full speed.
