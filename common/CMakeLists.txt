@@ -65,6 +65,7 @@ add_library(cgnp STATIC
   cgnp/variables.cc
   cgnp/network.cc
   cgnp/genome.cc
+  cgnp/effective_genome.cc
   cgnp/trace.cc
   cgnp/node_types.cc
   cgnp/network_io.cc

@@ -12,7 +12,9 @@
 namespace cgnp {
 
 // Results by genome: identical genomes within a run (elites, duplicates, revisited
-// neighbours) are evaluated once (the thesis's Section 8.2.8). Genomes compare bit for bit.
+// neighbours) are evaluated once (the thesis's Section 8.2.8). Genomes compare bit for bit;
+// the trainer keys it by effective genome (cgnp/effective_genome.h), so that genomes that
+// differ only in nodes that never run share one result too.
 class ResultCache {
  public:
   struct Entry {

@@ -34,7 +34,7 @@ double Seconds(std::chrono::steady_clock::time_point since) {
 Trainer::Trainer(const TrainingPlan& plan, Evaluator& evaluator, std::string out_dir, ProgressSink* progress)
     : plan_(plan), evaluator_(evaluator), out_dir_(std::move(out_dir)), progress_(progress),
       template_(BuildNetwork(plan.definition.network(), BuildContext{"run definition", "", "", 0})),
-      genes_(ListGenes(*template_)), state_(plan_, genes_) {
+      genes_(ListGenes(*template_)), effective_(*template_), state_(plan_, genes_) {
   if (plan_.config.hill_climbing().has_confirmation())
     confirmation_ = std::make_unique<ConfirmationShots>(
         plan_.definition, plan_.config.hill_climbing().confirmation(),
@@ -42,17 +42,20 @@ Trainer::Trainer(const TrainingPlan& plan, Evaluator& evaluator, std::string out
 }
 
 std::vector<double> Trainer::EvaluateGenomes(const std::vector<Genome>& genomes) {
-  // Each distinct genome not seen before becomes one task, in order of first appearance.
-  // After a replay, results kept in store_ count as evaluations, as they did the first time.
+  // Results are kept by effective genome (EffectiveGenome): each distinct one not seen
+  // before becomes one task, in order of first appearance. After a replay, results kept in
+  // store_ count as evaluations, as they did the first time.
+  std::vector<Genome> keys;
+  for (const Genome& g : genomes) keys.push_back(effective_.Of(g));
   std::vector<EvaluationTask> tasks;
-  std::map<Genome, size_t> pending;
-  for (const Genome& g : genomes) {
-    if (search().cache.Find(g)) continue;
-    if (const ResultCache::Entry* kept = store_.Find(g)) {
-      search().cache.Put(g, *kept);
+  std::set<Genome> pending;
+  for (const Genome& key : keys) {
+    if (search().cache.Find(key)) continue;
+    if (const ResultCache::Entry* kept = store_.Find(key)) {
+      search().cache.Put(key, *kept);
       ++search().evaluations;
-    } else if (pending.emplace(g, tasks.size()).second) {
-      tasks.push_back({state_.next_task_id++, g});
+    } else if (pending.insert(key).second) {
+      tasks.push_back({state_.next_task_id++, key});
     }
   }
   const std::vector<TaskResult> results = evaluator_.EvaluateAll(tasks);
@@ -61,7 +64,7 @@ std::vector<double> Trainer::EvaluateGenomes(const std::vector<Genome>& genomes)
   search().evaluations += tasks.size();
   RedoQuarantinedResults();
   std::vector<double> fitness;
-  for (const Genome& g : genomes) fitness.push_back(search().cache.Find(g)->fitness);
+  for (const Genome& key : keys) fitness.push_back(search().cache.Find(key)->fitness);
   return fitness;
 }
 
@@ -177,7 +180,8 @@ void Trainer::RunHillClimbing() {
   }
 }
 
-bool Trainer::Confirms(const Genome& from, const Genome& to) {
+bool Trainer::Confirms(const Genome& from_genome, const Genome& to_genome) {
+  const Genome from = effective_.Of(from_genome), to = effective_.Of(to_genome);
   std::vector<Genome> missing;
   for (const Genome* g : {&from, &to})
     if (!search().confirmed.Find(*g) && (missing.empty() || missing.front() != *g)) missing.push_back(*g);
@@ -198,8 +202,10 @@ void Trainer::CountClimberEvaluations(const std::vector<std::vector<Genome>>& ne
   counts.resize(neighbours.size(), 0);
   std::set<Genome> seen;
   for (size_t c = 0; c < neighbours.size(); ++c)
-    for (const Genome& g : neighbours[c])
-      if (!search().cache.Find(g) && seen.insert(g).second) ++counts[c];
+    for (const Genome& g : neighbours[c]) {
+      const Genome key = effective_.Of(g);
+      if (!search().cache.Find(key) && seen.insert(key).second) ++counts[c];
+    }
 }
 
 void Trainer::CountClimberMoves(const std::vector<Individual>& before) {
@@ -311,9 +317,9 @@ void Trainer::WriteOutputs(const TrainingOutcome& outcome) {
   summary.ga_best_fitness = outcome.ga_best_fitness;
   summary.hc_best_fitness = outcome.hc_best_fitness;
   summary.hc_local_max_reached = outcome.hc_local_max_reached;
-  if (const ResultCache::Entry* e = search().cache.Find(best.genome)) summary.best_metrics = e->metrics;
+  if (const ResultCache::Entry* e = search().cache.Find(effective_.Of(best.genome))) summary.best_metrics = e->metrics;
   if (plan_.config.ga().seed_with_template())
-    if (const ResultCache::Entry* e = search().cache.Find(Encode(*template_))) summary.template_fitness = e->fitness;
+    if (const ResultCache::Entry* e = search().cache.Find(effective_.Of(Encode(*template_)))) summary.template_fitness = e->fitness;
   summary.dispatch["replays"] = replays_;
   WriteSummary(JoinPath(out_dir_, kSummaryFile), summary);
 }

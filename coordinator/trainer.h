@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "cgnp/effective_genome.h"
 #include "confirmation_shots.h"
 #include "evaluator.h"
 #include "individual.h"
@@ -95,6 +96,7 @@ class Trainer {
   ProgressSink* progress_;
   std::unique_ptr<Network> template_;
   std::vector<GeneInfo> genes_;
+  EffectiveGenome effective_;         // the cache's keys: genomes that behave alike share one result
   RunState state_;                    // all of it in the checkpoint
   ResultCache store_;                 // results kept through a replay, used as they are asked for
   int replays_ = 0;

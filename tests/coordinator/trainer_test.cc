@@ -10,10 +10,12 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
+#include "cgnp/effective_genome.h"
 #include "cgnp/network_io.h"
 #include "in_process_evaluator.h"
 #include "run_outputs/generations_csv.h"
@@ -176,6 +178,47 @@ TEST_F(TrainerTest, ASeededGaStartsFromTheTemplateAndSaysWhatItWasWorth) {
   const double template_fitness = seeded.summary["template_fitness"];
   EXPECT_GE(seeded.summary["ga_best_fitness"].get<double>(), template_fitness);   // elitism keeps it
   EXPECT_NE(seeded.generations, clean_.generations);   // the first individual differs
+}
+
+// Records every genome it is asked to evaluate.
+class RecordingEvaluator : public Evaluator {
+ public:
+  explicit RecordingEvaluator(const pb::RunDefinition& definition) : inner_(definition, 2, 3, nullptr) {}
+  std::vector<TaskResult> EvaluateAll(const std::vector<EvaluationTask>& tasks) override {
+    for (const EvaluationTask& t : tasks) genomes.push_back(t.genome);
+    return inner_.EvaluateAll(tasks);
+  }
+  std::vector<Genome> genomes;
+
+ private:
+  InProcessEvaluator inner_;
+};
+
+// Results are kept by effective genome: with a node that never runs (no connection leads to
+// it) but has optimised genes, every task is an effective genome, none is asked twice, and
+// the best genome with that node's genes changed costs nothing more.
+TEST_F(TrainerTest, GenomesThatDifferOnlyInNodesThatNeverRunShareOneResult) {
+  std::ofstream(In(dir_, "idle_node.textproto"))
+      << ReadFile(Source("configs/networks/goal_defending.textproto"))
+      << "nodes { connections: 0 set_wheels { speed_left: 0.5 speed_right: 0.25 } }\n";
+  std::string config = ReadFile(In(dir_, "smoke.textproto"));
+  const std::string network = Source("configs/networks/goal_defending.textproto");
+  config.replace(config.find(network), network.size(), In(dir_, "idle_node.textproto"));
+  std::ofstream(In(dir_, "smoke.textproto")) << config;
+  const TrainingPlan plan = LoadTrainingPlan(In(dir_, "smoke.textproto"), "", std::nullopt);
+  RecordingEvaluator recording(plan.definition);
+  const Outputs o = Train(dir_, "idle", &recording);
+  const auto templ = BuildNetwork(plan.definition.network(), BuildContext{"test", "", "", 0});
+  const EffectiveGenome effective(*templ);
+  const std::set<Genome> distinct(recording.genomes.begin(), recording.genomes.end());
+  EXPECT_EQ(distinct.size(), recording.genomes.size());
+  EXPECT_EQ(o.summary["evaluations"].get<size_t>(), recording.genomes.size());
+  for (const Genome& g : recording.genomes) EXPECT_EQ(effective.Of(g), g);
+  Genome best = Encode(*LoadNetwork(In(dir_, "idle/best.textproto")));
+  const size_t idle_gene = best.size() - 2;   // the idle node's speed_left
+  EXPECT_NE(best[idle_gene], -1);
+  best[idle_gene] = -1;
+  EXPECT_TRUE(distinct.count(effective.Of(best)));
 }
 
 // Every optimizer resumes bit-identical: interrupted while evaluating generation 2 (the
