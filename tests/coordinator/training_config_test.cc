@@ -69,6 +69,24 @@ TEST(TrainingConfigTest, TheTrainingScenarioIsThePlansWithoutItsNetwork) {
   if (before) ::setenv("CGNP_STAGES", stages_before.c_str(), 1);
 }
 
+// An override can set a scenario field to 0 (scenario.proto's `optional` fields): the
+// THESIS rule over a STRICT scenario, displacements and penalties off. Without presence, MergeFrom would keep the scenario's values silently.
+TEST(TrainingConfigTest, ScenarioOverridesCanSetAFieldToZero) {
+  TempDir dir;
+  const std::string config = dir.File(
+      "c.textproto", "network: \"" + Source("configs/networks/goal_defending.textproto") + "\"\nscenario: \"" +
+                         Source("configs/scenarios/goal_keeper_strict.textproto") + "\"\n" +
+                         "scenario_overrides { goal_keeper {\n"
+                         "  shot { outcome_rule: THESIS } displacement_probability: 0 goal_entry_penalty: 0\n"
+                         "  unrecovered_penalty: 0 } }\n");
+  const pb::Scenario strict = LoadTrainingPlan(config, "", std::nullopt).definition.scenario();
+  const pb::GoalKeeper& keeper = strict.goal_keeper();
+  EXPECT_EQ(keeper.shot().outcome_rule(), pb::ShotDistribution::THESIS);
+  EXPECT_EQ(keeper.displacement_probability(), 0);
+  EXPECT_EQ(keeper.goal_entry_penalty(), 0);
+  EXPECT_EQ(keeper.unrecovered_penalty(), 0);
+}
+
 // The message of the InputError loading `config` throws, or "" when it loads.
 std::string RefusalOf(const std::string& config) {
   try {
