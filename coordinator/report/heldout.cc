@@ -58,11 +58,15 @@ bool IsThesisNetwork(const std::string& key) {
   return std::any_of(all.begin(), all.end(), [&](const ThesisNetwork& n) { return n.key == key; });
 }
 
-pb::Scenario HeldoutScenario(const pb::Scenario& scenario) {
+pb::Scenario HeldoutScenario(const pb::Scenario& scenario, const pb::Scenario& judged) {
   pb::Scenario heldout = scenario;
   const ScenarioType* type = FindScenarioType(scenario.kind_case());
   if (type && type->set_shots) type->set_shots(heldout, kHeldoutShots);
   if (type && type->set_episode_shots) type->set_episode_shots(heldout, kHeldoutEpisodeShots);
+  if (type && type->mutable_shot && judged.kind_case() == scenario.kind_case()) {
+    pb::Scenario rule_of = judged;
+    type->mutable_shot(heldout)->set_outcome_rule(type->mutable_shot(rule_of)->outcome_rule());
+  }
   return heldout;
 }
 

@@ -56,8 +56,10 @@ bool IsThesisNetwork(const std::string& key);
 
 // The held-out scenario: the stage's resolved scenario, with kHeldoutShots shots for a
 // scenario with shots (the goal stages'), in episodes of kHeldoutEpisodeShots for a keeper
-// (the same episodes whatever episodes it trained in).
-pb::Scenario HeldoutScenario(const pb::Scenario& scenario);
+// (the same episodes whatever episodes it trained in), and the outcome rule of `judged` (the
+// stage's scenario without its preset's settings: a preset changes how a stage trains,
+// never how it is judged; the thesis preset trains the keeper under the thesis's rule).
+pb::Scenario HeldoutScenario(const pb::Scenario& scenario, const pb::Scenario& judged);
 
 // The metrics heldout.json keeps for a scenario, in order (fitness comes first, always):
 // its type's heldout_metrics.

@@ -536,7 +536,7 @@ nlohmann::json WriteStageReport(const StageRun& run, std::uint64_t heldout_seed)
         for (auto& c : RunControllers(JoinPath(run.dir, seed.dir), SeedKey(seed))) all.push_back(std::move(c));
 
   // The held-out evaluation and the episode take the time: run them side by side.
-  const pb::Scenario heldout_scenario = HeldoutScenario(scenario);
+  const pb::Scenario heldout_scenario = HeldoutScenario(scenario, LoadTrainingScenario(run.config_path, "").scenario);
   auto heldout_future = std::async(std::launch::async, [&] {
     return EvaluateControllers(heldout_scenario, all, heldout_seed);
   });

@@ -15,7 +15,7 @@ TEST(HeldoutScenarioTest, KeepersAreJudgedInTheSameEpisodesWhateverTheyTrainedIn
     cgnp::pb::Scenario trained;
     trained.mutable_goal_keeper()->set_shots(300);
     trained.mutable_goal_keeper()->set_episode_shots(trained_in);
-    const cgnp::pb::Scenario heldout = HeldoutScenario(trained);
+    const cgnp::pb::Scenario heldout = HeldoutScenario(trained, trained);
     EXPECT_EQ(heldout.goal_keeper().shots(), kHeldoutShots) << trained_in;
     EXPECT_EQ(heldout.goal_keeper().episode_shots(), kHeldoutEpisodeShots) << trained_in;
   }
@@ -25,9 +25,22 @@ TEST(HeldoutScenarioTest, GoalDefendingKeepsItsResetsAndTakesTheHeldoutShots) {
   cgnp::pb::Scenario trained;
   trained.mutable_goal_defending()->set_shots(200);
   trained.mutable_goal_defending()->mutable_start_spread()->set_along_mm(100);
-  const cgnp::pb::Scenario heldout = HeldoutScenario(trained);
+  const cgnp::pb::Scenario heldout = HeldoutScenario(trained, trained);
   EXPECT_EQ(heldout.goal_defending().shots(), kHeldoutShots);
   EXPECT_EQ(heldout.goal_defending().start_spread().along_mm(), 100);
+}
+
+// A preset changes how a stage trains, never how it is judged: a keeper trained under the
+// thesis's rule by its preset is judged under the stage's own (strict).
+TEST(HeldoutScenarioTest, AKeeperIsJudgedUnderItsStagesRuleWhateverRuleItTrainedUnder) {
+  using Rule = cgnp::pb::ShotDistribution;
+  for (const Rule::OutcomeRule stage_rule : {Rule::STRICT, Rule::THESIS}) {
+    cgnp::pb::Scenario stage;
+    stage.mutable_goal_keeper()->mutable_shot()->set_outcome_rule(stage_rule);
+    cgnp::pb::Scenario trained = stage;
+    trained.mutable_goal_keeper()->mutable_shot()->set_outcome_rule(stage_rule == Rule::STRICT ? Rule::THESIS : Rule::STRICT);
+    EXPECT_EQ(HeldoutScenario(trained, stage).goal_keeper().shot().outcome_rule(), stage_rule);
+  }
 }
 
 }  // namespace
