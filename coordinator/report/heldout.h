@@ -58,7 +58,7 @@ bool IsThesisNetwork(const std::string& key);
 // scenario with shots (the goal stages'), in episodes of kHeldoutEpisodeShots for a keeper
 // (the same episodes whatever episodes it trained in), and the outcome rule of `judged` (the
 // stage's scenario without its preset's settings: a preset changes how a stage trains,
-// never how it is judged; the thesis preset trains the keeper under the thesis's rule).
+// never how it is judged, whatever rule a preset trains under).
 pb::Scenario HeldoutScenario(const pb::Scenario& scenario, const pb::Scenario& judged);
 
 // The metrics heldout.json keeps for a scenario, in order (fitness comes first, always):
