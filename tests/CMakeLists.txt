@@ -9,6 +9,7 @@ add_executable(cgnp_common_tests
   common/execution_test.cc
   common/genome_test.cc
   common/effective_genome_test.cc
+  common/sub_network_test.cc
   common/network_io_test.cc
   common/thesis_xml_test.cc
   common/example_trace_test.cc

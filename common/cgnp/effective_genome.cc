@@ -49,10 +49,10 @@ std::unique_ptr<EffectiveGenome::NetworkLayout> LayOut(Network& network, size_t&
       n.connections.push_back(node.common.optimize_connections ? IntGene{static_cast<int>(next++)} : IntGene{-1, c});
     GeneCounter data;
     node.VisitDataGenes(data, "");
-    if (data.count > 0 && node.nested()) {
+    if (data.count > 0 && node.nested_genome()) {
       // A nested network's data genes are its own genome (SubNetwork::VisitDataGenes).
       const size_t before = next;
-      n.nested = LayOut(const_cast<Network&>(*node.nested()), next);
+      n.nested = LayOut(const_cast<Network&>(*node.nested_genome()), next);
       assert(next - before == data.count);
       (void)before;
     } else {

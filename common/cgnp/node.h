@@ -81,8 +81,12 @@ class Node {
 
   virtual std::unique_ptr<Node> Clone() const = 0;
 
-  // The nested network of a SubNetwork node, else null.
+  // The nested network of a SubNetwork node (the one that runs), else null.
   virtual const Network* nested() const { return nullptr; }
+
+  // The nested network whose genome is this node's data genes (a SubNetwork marked
+  // `optimize`), else null.
+  virtual const Network* nested_genome() const { return nullptr; }
 
   bool is_judgement() const { return common.connections.size() >= 2; }
 
