@@ -110,6 +110,10 @@ TEST(SubNetworkTest, BadAlternativesNameTheField) {
   EXPECT_NE(error_of(R"(file: "best.textproto" alternative_files: "seed_*/best.textproto" choice: 2)")
                 .find("nodes[0].network.choice: 2 is not in 0..1"),
             std::string::npos);
+  EXPECT_NE(error_of(R"(file: "best.textproto" alternative_files: "seed_*/best.textproto"
+                        alternatives { nodes { connections: 0 set_wheels {} } })")
+                .find("nodes[0].network: give alternatives or alternative_files, not both"),
+            std::string::npos);
   EXPECT_NE(error_of(R"(file: "best.textproto" alternative_files: "${CGNP_NOT_SET_ANYWHERE}/x")")
                 .find("nodes[0].network.alternative_files[0]"),
             std::string::npos);

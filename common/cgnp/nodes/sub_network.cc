@@ -79,7 +79,7 @@ void AddDistinct(std::vector<Network>& networks, Network candidate) {
   networks.push_back(std::move(candidate));
 }
 
-// The source first, then every distinct alternative: inline ones, then files, in order.
+// The source first, then every distinct alternative, inline or matched, in order.
 std::vector<Network> BuildNetworks(const pb::SubNetwork& proto, const BuildContext& ctx) {
   std::vector<Network> networks;
   networks.push_back(BuildSource(proto, ctx));
@@ -99,6 +99,10 @@ std::unique_ptr<Node> SubNetwork::Build(const pb::Node& node, const BuildContext
   const pb::SubNetwork& proto = node.network();
   if (!pb::Target_IsValid(proto.target()))
     throw InputError(ctx.Where() + ".network.target: unknown target");
+  // Inline alternatives are what writing out in full leaves of the patterns; both at once
+  // could not be written back with references kept without renumbering the choice.
+  if (proto.alternatives_size() > 0 && proto.alternative_files_size() > 0)
+    throw InputError(ctx.Where() + ".network: give alternatives or alternative_files, not both");
   const bool has_alternatives = proto.alternatives_size() > 0 || proto.alternative_files_size() > 0;
   if (proto.optimize() && has_alternatives)
     throw InputError(ctx.Where() + ".network: alternatives are for pre-trained networks; they cannot be optimized");
