@@ -95,6 +95,28 @@ TEST(SensorsTest, TheInterceptionPointMayLieBeyondTheLinesEndsWhereThePlatformSa
   }
 }
 
+TEST(SensorsTest, AnInterceptLeadTakesTheCrossingInFrontOfTheLine) {
+  // A ball 600 mm in front of the line, heading for it at 1:2 (north 0.5 mm per mm it
+  // comes closer): crossing the line 300 mm north, a plane 30 mm in front of it 285 mm north.
+  const Point ball{field::kKeeperLineX + 600, 0}, velocity{-1000, 500};
+  EXPECT_NEAR(Interception(ball, velocity, field::kKeeperLineX, 400, 30).y, 285, 1e-9);
+  EXPECT_DOUBLE_EQ(Interception(ball, velocity, field::kKeeperLineX, 400, 30).x, field::kKeeperLineX);
+
+  // The robot's variables follow the platform's lead: a keeper on the line 285 mm north is
+  // on the point with a 30 mm lead and 15 mm short of it without.
+  for (const double lead : {0.0, 30.0}) {
+    PlatformSettings platform;
+    platform.keeper_line_half_length_mm = 400;
+    platform.intercept_lead_mm = lead;
+    SoccerWorld world(platform);
+    world.AddRobot(Pose{field::kKeeperLineX, 285, 90});
+    world.AddBall(ball.x, ball.y, /*sensor=*/false, 0);
+    world.ball(0).SetLinearVelocity(ToUnits(velocity.x, velocity.y));
+    const RobotEnvironment env(world, 0, 0);
+    EXPECT_NEAR(env.Read(var::kLeftGoalInterceptDistance, pb::TARGET_BALL), lead == 0 ? 15 : 0, 1e-3) << "lead " << lead;
+  }
+}
+
 TEST(SensorsTest, TheKeeperLineReachesAsFarAsThePlatformSays) {
   EXPECT_DOUBLE_EQ(sensing::NearestKeeperLinePoint(Point{0, 350}).y, field::kKeeperLineHalfLength);
   EXPECT_DOUBLE_EQ(sensing::NearestKeeperLinePoint(Point{0, 350}, field::kKeeperLineX, 400).y, 350);

@@ -35,6 +35,10 @@ struct PlatformSettings {
   enum class Interception { kBallLevel, kRobotPoint, kUndefined, kLineCentre };
   Interception interception = Interception::kBallLevel;
   bool intercept_angle_unwrapped = false;
+  // How far in front of the keeper line the interception point's y is taken: 0, the thesis's
+  // reading (where the ball's centre crosses the line), or where it meets the face of a keeper
+  // on the line (half the robot's width plus the ball's radius, about 59 mm).
+  double intercept_lead_mm = 0;
   // How far the keeper line reaches either side of the field's centre line: by default the
   // goal mouth's half width. The interception point is clamped to the line's ends, and
   // RobotLeftGoalDistance and TARGET_KEEPER_LINE measure to the line, so that a keeper sent

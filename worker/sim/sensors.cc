@@ -39,9 +39,9 @@ double TimeToLine(const Point& ball, const Point& velocity, double line_x) {
   return std::min(kNeverReachesLine, (line_x - ball.x) / velocity.x);
 }
 
-Point Interception(const Point& ball, const Point& velocity, double line_x, double half_length) {
+Point Interception(const Point& ball, const Point& velocity, double line_x, double half_length, double lead) {
   double y = ball.y;
-  if (HeadsForLine(ball, velocity, line_x)) y = ball.y + velocity.y * (line_x - ball.x) / velocity.x;
+  if (HeadsForLine(ball, velocity, line_x)) y = ball.y + velocity.y * (line_x + lead - ball.x) / velocity.x;
   return Point{line_x, std::clamp(y, -half_length, half_length)};
 }
 
@@ -76,12 +76,13 @@ Point RobotEnvironment::BallVelocity() const {
 // the ball does not head for the line.
 std::optional<Point> RobotEnvironment::InterceptionPoint(const Point& robot) const {
   const Point ball = BallPosition(), velocity = BallVelocity();
-  if (sensing::HeadsForLine(ball, velocity, line_x_)) return sensing::Interception(ball, velocity, line_x_, line_half_length_);
+  const double lead = world_.platform().intercept_lead_mm;
+  if (sensing::HeadsForLine(ball, velocity, line_x_)) return sensing::Interception(ball, velocity, line_x_, line_half_length_, lead);
   switch (world_.platform().interception) {
     case PlatformSettings::Interception::kRobotPoint: return sensing::NearestKeeperLinePoint(robot, line_x_, line_half_length_);
     case PlatformSettings::Interception::kUndefined: return std::nullopt;
     case PlatformSettings::Interception::kLineCentre: return Point{line_x_, 0};
-    default: return sensing::Interception(ball, velocity, line_x_, line_half_length_);
+    default: return sensing::Interception(ball, velocity, line_x_, line_half_length_, lead);
   }
 }
 

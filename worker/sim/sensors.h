@@ -35,9 +35,11 @@ inline constexpr double kNeverReachesLine = 10.0;
 double TimeToLine(const Point& ball, const Point& ball_velocity, double line_x = field::kKeeperLineX);
 // Where the ball's path crosses the keeper line: the crossing while the ball heads for it,
 // otherwise the line's point level with the ball; either clamped to the line's ends,
-// `half_length` either side of the centre line.
+// `half_length` either side of the centre line. With a `lead`, the crossing's y is taken
+// `lead` mm in front of the line (towards the field), where the ball meets the face of a
+// keeper standing on it; the point stays on the line.
 Point Interception(const Point& ball, const Point& ball_velocity, double line_x = field::kKeeperLineX,
-                   double half_length = field::kKeeperLineHalfLength);
+                   double half_length = field::kKeeperLineHalfLength, double lead = 0);
 }  // namespace sensing
 
 // The environment of one robot in a SoccerWorld: fills the registry's variables from the
