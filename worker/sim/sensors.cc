@@ -60,7 +60,8 @@ RobotEnvironment::RobotEnvironment(SoccerWorld& world, int robot, int ball)
       robot_(robot),
       ball_(ball),
       line_x_(sensing::KeeperLineX(world.platform())),
-      line_half_length_(world.platform().keeper_line_half_length_mm) {}
+      line_half_length_(world.platform().keeper_line_half_length_mm),
+      intercept_lead_(world.platform().intercept_lead_mm) {}
 
 Point RobotEnvironment::BallPosition() const {
   const b2Vec2 p = world_.ball(ball_).GetPosition();
@@ -76,13 +77,13 @@ Point RobotEnvironment::BallVelocity() const {
 // the ball does not head for the line.
 std::optional<Point> RobotEnvironment::InterceptionPoint(const Point& robot) const {
   const Point ball = BallPosition(), velocity = BallVelocity();
-  const double lead = world_.platform().intercept_lead_mm;
-  if (sensing::HeadsForLine(ball, velocity, line_x_)) return sensing::Interception(ball, velocity, line_x_, line_half_length_, lead);
+  if (sensing::HeadsForLine(ball, velocity, line_x_))
+    return sensing::Interception(ball, velocity, line_x_, line_half_length_, intercept_lead_);
   switch (world_.platform().interception) {
     case PlatformSettings::Interception::kRobotPoint: return sensing::NearestKeeperLinePoint(robot, line_x_, line_half_length_);
     case PlatformSettings::Interception::kUndefined: return std::nullopt;
     case PlatformSettings::Interception::kLineCentre: return Point{line_x_, 0};
-    default: return sensing::Interception(ball, velocity, line_x_, line_half_length_, lead);
+    default: return sensing::Interception(ball, velocity, line_x_, line_half_length_);   // level with the ball
   }
 }
 

@@ -64,6 +64,7 @@ class RobotEnvironment : public Environment {
   int ball_;
   double line_x_;             // the keeper line
   double line_half_length_;
+  double intercept_lead_;     // PlatformSettings::intercept_lead_mm
 };
 
 }  // namespace cgnp::sim
