@@ -81,15 +81,25 @@ TEST_F(HostsTest, ACutOffHostsTasksMoveAndTheHostIsUsedAgainWhenItIsBack) {
   ASSERT_TRUE(WaitFor([&] { return workers_alive() == 2 && GenerationsDone(out) >= 2; }, seconds(60)))
       << ReadText(log) << ReadText(progress);
 
-  // Cut host 2 off: within the reassignment bound (5 s) the coordinator gives up on it, its
+  // Cut host 2 off: within the reassignment bound (5 s) the coordinator gives up on it (its
+  // log says a task held by host 2 goes to another worker, or that host 2 is gone), its
   // tasks go to host 1 and a generation ends without it (progress is published once a
-  // generation ends, and one cannot end while host 2 holds some of its tasks).
+  // generation ends, and one cannot end while host 2 holds some of its tasks). Only the
+  // giving up is timed: how long the generation then takes depends on the machine's load.
+  const std::size_t logged_before_cut = ReadText(log).size();
   ASSERT_EQ(Hosts({"cut", "2"}, dir_), 0);
   const auto cut = std::chrono::steady_clock::now();
+  const auto given_up = [&] {
+    const std::string text = ReadText(log).substr(logged_before_cut);
+    return text.find("held by host2") != std::string::npos || text.find("worker host2 is gone") != std::string::npos;
+  };
+  ASSERT_TRUE(WaitFor(given_up, seconds(30))) << ReadText(log);
+  const double given_up_after = std::chrono::duration<double>(std::chrono::steady_clock::now() - cut).count();
   ASSERT_TRUE(WaitFor([&] { return workers_alive() == 1; }, seconds(30))) << ReadText(progress);
   const double moved_after = std::chrono::duration<double>(std::chrono::steady_clock::now() - cut).count();
-  std::printf("host 2 given up and a generation done without it %.2f s after the cut\n", moved_after);
-  EXPECT_LE(moved_after, 5.5) << "host 2's tasks moved " << moved_after << " s after the cut";
+  std::printf("host 2 given up %.2f s and a generation done without it %.2f s after the cut\n", given_up_after,
+              moved_after);
+  EXPECT_LE(given_up_after, 5.5) << "host 2 given up " << given_up_after << " s after the cut" << ReadText(log);
   ASSERT_TRUE(coordinator.running()) << "the run ended before host 2 came back: make it longer";
 
   // Mend the link: host 2 is used again, and once host 1 leaves, host 2 alone finishes.

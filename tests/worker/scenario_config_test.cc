@@ -93,6 +93,8 @@ TEST(ScenarioConfigTest, BadSettingsNameTheFileAndField) {
   EXPECT_NE(ErrorOf("platform { robot_top_speed_mm_s: nan } goal_defending {}").find("robot_top_speed_mm_s"), std::string::npos);
   EXPECT_NE(ErrorOf("platform { intercept_lead_mm: -5 } goal_defending {}").find("platform.intercept_lead_mm: -5 is out of range"),
             std::string::npos);
+  EXPECT_NE(ErrorOf("platform { intercept_reach_mm: 1000 } goal_defending {}").find("platform.intercept_reach_mm: 1000 is out of range"),
+            std::string::npos);
   EXPECT_NE(ErrorOf("goal_defending { shot { min_speed_mm_s: 2000 max_speed_mm_s: 1000 } }").find("max_speed_mm_s"), std::string::npos);
   EXPECT_NE(ErrorOf("").find("no scenario"), std::string::npos);
   EXPECT_EQ(ErrorOf("goal_defending { bogus: 1 }").rfind("s.textproto:1:", 0), 0u);

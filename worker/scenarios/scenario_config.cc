@@ -26,6 +26,7 @@ void ResolvePlatform(pb::Platform& p, const Resolver& r) {
   r.Resolve(p, &P::keeper_line_half_length_mm, &P::set_keeper_line_half_length_mm, "platform.keeper_line_half_length_mm",
             d.keeper_line_half_length_mm, 50.0, 900.0);
   r.Resolve(p, &P::intercept_lead_mm, &P::set_intercept_lead_mm, "platform.intercept_lead_mm", d.intercept_lead_mm, 0.0, 200.0);
+  r.Resolve(p, &P::intercept_reach_mm, &P::set_intercept_reach_mm, "platform.intercept_reach_mm", d.intercept_reach_mm, 0.0, 900.0);
   // Written out, so that a run's config hash names the body its results were measured with.
   if (p.robot_body() == P::ROBOT_BODY_UNSET) p.set_robot_body(P::TWO_PIECES);
 }
@@ -73,6 +74,7 @@ sim::PlatformSettings PlatformOf(const pb::Scenario& resolved) {
   s.intercept_angle_unwrapped = p.intercept_angle_unwrapped();
   s.keeper_line_half_length_mm = p.keeper_line_half_length_mm();
   s.intercept_lead_mm = p.intercept_lead_mm();
+  s.intercept_reach_mm = p.intercept_reach_mm();
   s.robot_body = p.robot_body() == pb::Platform::ELEVEN_PIECES ? sim::PlatformSettings::RobotBody::kElevenPieces
                                                               : sim::PlatformSettings::RobotBody::kTwoPieces;
   return s;

@@ -45,6 +45,11 @@ struct PlatformSettings {
   // to the interception point is on the line when it gets there. (Whether a displaced keeper
   // is back in goal is the scenario's own test, against the goal mouth.)
   double keeper_line_half_length_mm = field::kKeeperLineHalfLength;
+  // How far either side of the centre line the crossing of a ball heading for the line may be
+  // taken; 0, the line's own half length. Longer, a keeper meets an angled shot that crosses
+  // the line beyond its end on the way into the mouth, while the line (RobotLeftGoalDistance,
+  // TARGET_KEEPER_LINE, the point level with a ball that does not head for it) stays.
+  double intercept_reach_mm = 0;
   // The robot's convex pieces in Box2D (sim/robot.h): the same outline either way. Eleven
   // pieces were the platform's until two replaced them; they are kept to reproduce the
   // figures measured with them and to measure against (cgnp-sim-bench).

@@ -61,7 +61,8 @@ RobotEnvironment::RobotEnvironment(SoccerWorld& world, int robot, int ball)
       ball_(ball),
       line_x_(sensing::KeeperLineX(world.platform())),
       line_half_length_(world.platform().keeper_line_half_length_mm),
-      intercept_lead_(world.platform().intercept_lead_mm) {}
+      intercept_lead_(world.platform().intercept_lead_mm),
+      crossing_reach_(world.platform().intercept_reach_mm > 0 ? world.platform().intercept_reach_mm : line_half_length_) {}
 
 Point RobotEnvironment::BallPosition() const {
   const b2Vec2 p = world_.ball(ball_).GetPosition();
@@ -78,7 +79,7 @@ Point RobotEnvironment::BallVelocity() const {
 std::optional<Point> RobotEnvironment::InterceptionPoint(const Point& robot) const {
   const Point ball = BallPosition(), velocity = BallVelocity();
   if (sensing::HeadsForLine(ball, velocity, line_x_))
-    return sensing::Interception(ball, velocity, line_x_, line_half_length_, intercept_lead_);
+    return sensing::Interception(ball, velocity, line_x_, crossing_reach_, intercept_lead_);
   switch (world_.platform().interception) {
     case PlatformSettings::Interception::kRobotPoint: return sensing::NearestKeeperLinePoint(robot, line_x_, line_half_length_);
     case PlatformSettings::Interception::kUndefined: return std::nullopt;

@@ -65,6 +65,7 @@ class RobotEnvironment : public Environment {
   double line_x_;             // the keeper line
   double line_half_length_;
   double intercept_lead_;     // PlatformSettings::intercept_lead_mm
+  double crossing_reach_;     // how far along the line a crossing may lie (intercept_reach_mm)
 };
 
 }  // namespace cgnp::sim
