@@ -121,23 +121,24 @@ TEST(SensorsTest, AnInterceptReachLetsACrossingLieBeyondTheLinesEnd) {
   // A ball 600 mm in front of the line heading for it at 1:2 crosses it 300 mm north, beyond
   // the default line's end (200). With a reach of 250 the point is taken 250 north; the line
   // itself stays 200 long, and so does the point level with a ball that does not head for it.
-  const Point ball{field::kKeeperLineX + 600, 0};
-  const auto read = [&](double reach, const Point& velocity, const Pose& robot, int variable, pb::Target target) {
+  struct Ball { Point position, velocity; };
+  const Ball heading{{field::kKeeperLineX + 600, 0}, {-1000, 500}};
+  const Ball away{{field::kKeeperLineX + 600, 350}, {1000, 0}};
+  const Pose at_250{field::kKeeperLineX, 250, 90};
+  const auto read = [&](double reach, const Ball& ball, int variable) {
     PlatformSettings platform;
     platform.intercept_reach_mm = reach;
     SoccerWorld world(platform);
-    world.AddRobot(robot);
-    world.AddBall(ball.x, ball.y + (velocity.x < 0 ? 0 : 350), /*sensor=*/false, 0);
-    world.ball(0).SetLinearVelocity(ToUnits(velocity.x, velocity.y));
-    return RobotEnvironment(world, 0, 0).Read(variable, target);
+    world.AddRobot(at_250);
+    world.AddBall(ball.position.x, ball.position.y, /*sensor=*/false, 0);
+    world.ball(0).SetLinearVelocity(ToUnits(ball.velocity.x, ball.velocity.y));
+    return RobotEnvironment(world, 0, 0).Read(variable, pb::TARGET_BALL);
   };
-  const Point heading{-1000, 500}, away{1000, 0};
-  const Pose at_250{field::kKeeperLineX, 250, 90};
-  EXPECT_NEAR(read(0, heading, at_250, var::kLeftGoalInterceptDistance, pb::TARGET_BALL), 50, 1e-3);
-  EXPECT_NEAR(read(250, heading, at_250, var::kLeftGoalInterceptDistance, pb::TARGET_BALL), 0, 1e-3);
-  EXPECT_NEAR(read(250, heading, at_250, var::kRobotLeftGoalDistance, pb::TARGET_BALL), 50, 1e-3);
+  EXPECT_NEAR(read(0, heading, var::kLeftGoalInterceptDistance), 50, 1e-3);
+  EXPECT_NEAR(read(250, heading, var::kLeftGoalInterceptDistance), 0, 1e-3);
+  EXPECT_NEAR(read(250, heading, var::kRobotLeftGoalDistance), 50, 1e-3);
   // A ball 350 mm north going away: the point level with it is clamped to the line's 200.
-  EXPECT_NEAR(read(250, away, at_250, var::kLeftGoalInterceptDistance, pb::TARGET_BALL), 50, 1e-3);
+  EXPECT_NEAR(read(250, away, var::kLeftGoalInterceptDistance), 50, 1e-3);
 }
 
 TEST(SensorsTest, TheKeeperLineReachesAsFarAsThePlatformSays) {

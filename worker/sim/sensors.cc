@@ -84,7 +84,7 @@ std::optional<Point> RobotEnvironment::InterceptionPoint(const Point& robot) con
     case PlatformSettings::Interception::kRobotPoint: return sensing::NearestKeeperLinePoint(robot, line_x_, line_half_length_);
     case PlatformSettings::Interception::kUndefined: return std::nullopt;
     case PlatformSettings::Interception::kLineCentre: return Point{line_x_, 0};
-    default: return sensing::Interception(ball, velocity, line_x_, line_half_length_);   // level with the ball
+    default: return sensing::NearestKeeperLinePoint(ball, line_x_, line_half_length_);   // level with the ball
   }
 }
 
