@@ -11,6 +11,7 @@
 #include "scenarios/evaluation.h"
 #include "scenarios/scenario_types.h"
 #include "scenarios/shot_scenarios.h"
+#include "scenarios/shot_scenarios.h"
 #include "util/text_file.h"
 #include "util/thread_pool.h"
 
@@ -68,6 +69,18 @@ pb::Scenario HeldoutScenario(const pb::Scenario& scenario, const pb::Scenario& j
     type->mutable_shot(heldout)->set_outcome_rule(type->mutable_shot(rule_of)->outcome_rule());
   }
   return heldout;
+}
+
+nlohmann::json UnderThesisRule(nlohmann::json m) {
+  const auto tts = m.find(shot_metric::kTouchedThenScored);
+  if (tts == m.end()) return m;
+  const double saves = m.at(shot_metric::kSaves).get<double>() + tts->get<double>();
+  const double shots = m.at(shot_metric::kShots).get<double>();
+  m[shot_metric::kSaves] = saves;
+  m[shot_metric::kGoals] = m.at(shot_metric::kGoals).get<double>() - tts->get<double>();
+  if (shots > 0) m[shot_metric::kSaveRate] = saves / shots;
+  m.erase(tts);
+  return m;
 }
 
 std::vector<std::string> HeldoutMetrics(const pb::Scenario& scenario) {

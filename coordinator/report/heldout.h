@@ -61,6 +61,12 @@ bool IsThesisNetwork(const std::string& key);
 // never how it is judged, whatever rule a preset trains under).
 pb::Scenario HeldoutScenario(const pb::Scenario& scenario, const pb::Scenario& judged);
 
+// A Goal Defending result `m` (heldout.json's metrics) as the thesis's rule, a save at the
+// first touch, scores it: under STRICT the touched shots that still ended in the goal
+// (touched_then_scored) become saves, exactly, since every shot has a world of its own. A
+// result without touched_then_scored (scored under the thesis's rule) comes back as it is.
+nlohmann::json UnderThesisRule(nlohmann::json m);
+
 // The metrics heldout.json keeps for a scenario, in order (fitness comes first, always):
 // its type's heldout_metrics.
 std::vector<std::string> HeldoutMetrics(const pb::Scenario& scenario);

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "report/heldout.h"
 #include "report/markdown.h"
 #include "report/stage.h"
 #include "report/stage_report.h"
@@ -115,13 +116,20 @@ ResultRow Results(Stage stage, const nlohmann::json& h) {
       break;
     }
     case Stage::kDefending: {
+      // The thesis's 99.1% counts a save at the first touch: a stage judged under STRICT is
+      // set beside it under that rule too, and judged there.
       bool met = false;
-      row.ours = Percent(Value(t, shot_metric::kSaveRate)) + " saves of " + Fixed(Value(t, shot_metric::kShots), 0) + " (Pong keeper " +
-                 Percent(Value(h.at("pong_keeper"), shot_metric::kSaveRate)) + ", still keeper " +
+      const bool strict = t.contains(shot_metric::kTouchedThenScored);
+      const nlohmann::json thesis_rule = UnderThesisRule(t);
+      row.ours = Percent(Value(t, shot_metric::kSaveRate)) + " saves of " + Fixed(Value(t, shot_metric::kShots), 0) +
+                 (strict ? " under rule strict, " + Percent(Value(thesis_rule, shot_metric::kSaveRate)) +
+                               " under the thesis's (a save at the first touch)"
+                         : "") +
+                 " (Pong keeper " + Percent(Value(h.at("pong_keeper"), shot_metric::kSaveRate)) + ", still keeper " +
                  Percent(Value(h.at("still_keeper"), shot_metric::kSaveRate)) + ")";
       row.thesis = "99.1% (with a manual edit)";
-      row.target = "\u2265 99% saves";
-      row.met = SaveRateVerdict(t, 0.99, met);
+      row.target = strict ? "\u2265 99% saves under the thesis's rule" : "\u2265 99% saves";
+      row.met = SaveRateVerdict(thesis_rule, 0.99, met);
       break;
     }
     case Stage::kKeeper: {

@@ -229,6 +229,11 @@ std::string HeldoutVerdict(Stage stage, const pb::Scenario& scenario, const nloh
     std::string text = "The trained keeper saves " + Percent(Value(t, shot_metric::kSaveRate)) + " of the held-out shots, the Pong keeper " +
                        Percent(Value(pong, shot_metric::kSaveRate)) + " and a keeper that never moves " +
                        Percent(Value(still, shot_metric::kSaveRate)) + " (the thesis: " + ThesisSaveRate(stage) + ").";
+    // The thesis counted a save at the first touch; Goal Defending judged under STRICT is
+    // also read that way beside it (exact there: every shot has a world of its own).
+    if (stage == Stage::kDefending && t.contains(shot_metric::kTouchedThenScored))
+      text += " Those figures are under rule strict; under the thesis's rule (a save at the first touch) the trained "
+              "keeper saves " + Percent(Value(UnderThesisRule(t), shot_metric::kSaveRate)) + ".";
     if (Value(t, keeper_metric::kDisplacements) > 0)
       text += " It got back into position after " + Count(t, keeper_metric::kRecoveries) + " of " + Count(t, keeper_metric::kDisplacements) +
               " displacements.";

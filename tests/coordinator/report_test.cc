@@ -273,10 +273,18 @@ TEST_F(StageReportTest, PipelineReportHasAResultsRowForTheStage) {
   EXPECT_NE(md.find("| stage | ours (held-out) | thesis | target | met? |"), std::string::npos) << md;
   const std::vector<std::string> row = Cells(LineStartingWith(md, "| [Goal Defending](defending/report.md) (`defending`) |"));
   ASSERT_EQ(row.size(), 5u) << md;
-  const std::string ours = row[1].substr(0, row[1].find("% saves of 1000 "));
+  const std::string ours = row[1].substr(0, row[1].find("% saves of 1000 under rule strict, "));
   EXPECT_TRUE(ours.size() < row[1].size() && DecimalBetween(ours, "", "")) << row[1];
+  // The stage trains under STRICT; beside the thesis's 99.1% it is also read under the
+  // thesis's rule, where every touched shot is a save.
+  const nlohmann::json trained = nlohmann::json::parse(ReadAll(File("heldout.json"))).at("trained");
+  const double thesis_rule = (trained.at("saves").get<double>() + trained.at("touched_then_scored").get<double>()) / 10;
+  char expected[96];
+  std::snprintf(expected, sizeof expected, "under rule strict, %.1f%% under the thesis's (a save at the first touch)",
+                thesis_rule);
+  EXPECT_NE(row[1].find(expected), std::string::npos) << row[1] << " / " << expected;
   EXPECT_EQ(row[2].rfind("99.1%", 0), 0u) << row[2];
-  EXPECT_EQ(row[3], "\u2265 99% saves");
+  EXPECT_EQ(row[3], "\u2265 99% saves under the thesis's rule");
   EXPECT_TRUE(IsSaveRateVerdict(row[4])) << row[4];
   EXPECT_NE(md.find("Total training wall time"), std::string::npos);
   EXPECT_NE(md.find("](defending/fitness.png)"), std::string::npos);

@@ -50,7 +50,7 @@ std::string DrawnShots(int shown, int shots) {
 
 std::vector<std::string> ShotHeldoutMetrics() {
   using namespace shot_metric;
-  return {kShots, kSaves, kGoals, kTimeouts, kSaveRate};
+  return {kShots, kSaves, kGoals, kTimeouts, kSaveRate, kTouchedThenScored};   // the last under STRICT only
 }
 
 std::vector<ReportColumn> ShotHeldoutColumns() {

@@ -44,3 +44,22 @@ TEST(HeldoutScenarioTest, AKeeperIsJudgedUnderItsStagesRuleWhateverRuleItTrained
 }
 
 }  // namespace
+
+// Goal Defending judged under STRICT, read under the thesis's rule: every touched shot that
+// still ended in the goal is a save there, and nothing else moves.
+TEST(UnderThesisRuleTest, TouchedShotsThatScoredBecomeSaves) {
+  const nlohmann::json strict = {{"shots", 1000}, {"saves", 979}, {"goals", 21}, {"timeouts", 0},
+                                 {"save_rate", 0.979}, {"touched_then_scored", 17}, {"fitness", 0.25}};
+  const nlohmann::json thesis = cgnp::report::UnderThesisRule(strict);
+  EXPECT_EQ(thesis.at("saves").get<double>(), 996);
+  EXPECT_EQ(thesis.at("goals").get<double>(), 4);
+  EXPECT_DOUBLE_EQ(thesis.at("save_rate").get<double>(), 0.996);
+  EXPECT_EQ(thesis.at("timeouts"), 0);
+  EXPECT_EQ(thesis.at("fitness"), 0.25);
+  EXPECT_FALSE(thesis.contains("touched_then_scored"));
+}
+
+TEST(UnderThesisRuleTest, AResultScoredUnderTheThesissRuleComesBackAsItIs) {
+  const nlohmann::json thesis_rule = {{"shots", 1000}, {"saves", 997}, {"goals", 3}, {"save_rate", 0.997}};
+  EXPECT_EQ(cgnp::report::UnderThesisRule(thesis_rule), thesis_rule);
+}
