@@ -259,6 +259,13 @@ TEST_F(StageReportTest, ReportMdStandsBesideTheThesis) {
                            "GA best", "local maximum", "```protobuf", "| final: trained (best.textproto) |",
                            "### Hill climbers", "| climber (start rank) |", "went to climbers that never improved"})
     EXPECT_NE(md.find(text), std::string::npos) << text;
+  // Judged under STRICT, the stage is also read under the thesis's rule beside its 99.1%.
+  const nlohmann::json trained = nlohmann::json::parse(ReadAll(File("heldout.json"))).at("trained");
+  char thesis_rule[160];
+  std::snprintf(thesis_rule, sizeof thesis_rule,
+                "under the thesis's rule (a save at the first touch) the trained keeper saves %.1f%%.",
+                (trained.at("saves").get<double>() + trained.at("touched_then_scored").get<double>()) / 10);
+  EXPECT_NE(md.find(thesis_rule), std::string::npos) << thesis_rule;
   EXPECT_NE(md.find(DotOnPath() ? "](network.svg)" : "network.dot"), std::string::npos);
   // Defending's GA is seeded with its template: the training table gives its fitness.
   EXPECT_NE(md.find("the template as written (first individual)"), std::string::npos);
