@@ -11,7 +11,6 @@
 #include "scenarios/evaluation.h"
 #include "scenarios/scenario_types.h"
 #include "scenarios/shot_scenarios.h"
-#include "scenarios/shot_scenarios.h"
 #include "util/text_file.h"
 #include "util/thread_pool.h"
 

@@ -87,6 +87,13 @@ bool DecimalBetween(const std::string& text, const std::string& before, const st
   return number.find_first_not_of("0123456789.") == std::string::npos;
 }
 
+// The trained network's held-out save rate in percent as the thesis's rule counts it (every
+// touched shot a save), from a strict stage's heldout.json of 1000 shots.
+double ThesisRulePercent(const std::string& heldout_json) {
+  const nlohmann::json trained = nlohmann::json::parse(heldout_json).at("trained");
+  return (trained.at("saves").get<double>() + trained.at("touched_then_scored").get<double>()) / 10;
+}
+
 // A save-rate target's verdict as the pipeline report words it: "yes (+0.4 points)" or
 // "no: 0.6 points short (6 more saves of 1000)".
 bool IsSaveRateVerdict(const std::string& cell) {
@@ -260,11 +267,10 @@ TEST_F(StageReportTest, ReportMdStandsBesideTheThesis) {
                            "### Hill climbers", "| climber (start rank) |", "went to climbers that never improved"})
     EXPECT_NE(md.find(text), std::string::npos) << text;
   // Judged under STRICT, the stage is also read under the thesis's rule beside its 99.1%.
-  const nlohmann::json trained = nlohmann::json::parse(ReadAll(File("heldout.json"))).at("trained");
   char thesis_rule[160];
   std::snprintf(thesis_rule, sizeof thesis_rule,
                 "under the thesis's rule (a save at the first touch) the trained keeper saves %.1f%%.",
-                (trained.at("saves").get<double>() + trained.at("touched_then_scored").get<double>()) / 10);
+                ThesisRulePercent(ReadAll(File("heldout.json"))));
   EXPECT_NE(md.find(thesis_rule), std::string::npos) << thesis_rule;
   EXPECT_NE(md.find(DotOnPath() ? "](network.svg)" : "network.dot"), std::string::npos);
   // Defending's GA is seeded with its template: the training table gives its fitness.
@@ -284,11 +290,9 @@ TEST_F(StageReportTest, PipelineReportHasAResultsRowForTheStage) {
   EXPECT_TRUE(ours.size() < row[1].size() && DecimalBetween(ours, "", "")) << row[1];
   // The stage trains under STRICT; beside the thesis's 99.1% it is also read under the
   // thesis's rule, where every touched shot is a save.
-  const nlohmann::json trained = nlohmann::json::parse(ReadAll(File("heldout.json"))).at("trained");
-  const double thesis_rule = (trained.at("saves").get<double>() + trained.at("touched_then_scored").get<double>()) / 10;
   char expected[96];
   std::snprintf(expected, sizeof expected, "under rule strict, %.1f%% under the thesis's (a save at the first touch)",
-                thesis_rule);
+                ThesisRulePercent(ReadAll(File("heldout.json"))));
   EXPECT_NE(row[1].find(expected), std::string::npos) << row[1] << " / " << expected;
   EXPECT_EQ(row[2].rfind("99.1%", 0), 0u) << row[2];
   EXPECT_EQ(row[3], "\u2265 99% saves under the thesis's rule");

@@ -43,8 +43,6 @@ TEST(HeldoutScenarioTest, AKeeperIsJudgedUnderItsStagesRuleWhateverRuleItTrained
   }
 }
 
-}  // namespace
-
 // Goal Defending judged under STRICT, read under the thesis's rule: every touched shot that
 // still ended in the goal is a save there, and nothing else moves.
 TEST(UnderThesisRuleTest, TouchedShotsThatScoredBecomeSaves) {
@@ -63,3 +61,5 @@ TEST(UnderThesisRuleTest, AResultScoredUnderTheThesissRuleComesBackAsItIs) {
   const nlohmann::json thesis_rule = {{"shots", 1000}, {"saves", 997}, {"goals", 3}, {"save_rate", 0.997}};
   EXPECT_EQ(cgnp::report::UnderThesisRule(thesis_rule), thesis_rule);
 }
+
+}  // namespace
