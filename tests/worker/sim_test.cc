@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "scenarios/shots.h"
 #include "sim/ball.h"
@@ -103,11 +104,12 @@ TEST(SimTest, TwoPieceRobotHasTheOutlinesMassCentreAndInertia) {
 
 // The largest sideways speed (mm/s) of a ball shot square at the side of a still robot
 // facing north, from 36 mm behind its centre to 36 mm ahead of it, 30 steps after release.
-double LargestSidewaysBounce(Body body) {
+double LargestSidewaysBounce(Body body, PlatformSettings::BallContact contact) {
   double largest = 0;
   for (double offset = -36; offset <= 36; offset += 3) {
     PlatformSettings platform;
     platform.robot_body = body;
+    platform.ball_contact = contact;
     SoccerWorld world(platform);
     world.AddRobot(Pose{0, 0, 90});
     world.AddBall(200, offset, /*sensor=*/false, 0);
@@ -119,11 +121,15 @@ double LargestSidewaysBounce(Body body) {
 }
 
 TEST(SimTest, TheRobotsSideBouncesABallAsOneFlatEdge) {
-  // Off a flat side the ball turns only by the robot's own turn: 70 mm/s at the ends. The
-  // eleven pieces' seams, 27.5 mm either side of the centre, kick a ball hitting near them
-  // sideways at up to 330 mm/s (docs/BENCHMARKS.md, "Simulation cost").
-  EXPECT_LT(LargestSidewaysBounce(Body::kTwoPieces), 100);
-  EXPECT_GT(LargestSidewaysBounce(Body::kElevenPieces), 250);
+  // Off a flat side the ball turns only by the robot's own turn: under 100 mm/s at the
+  // ends, however the ball is met. The eleven pieces' seams, 27.5 mm either side of the
+  // centre, kicked a ball sinking into the side near them sideways at up to 330 mm/s
+  // (docs/BENCHMARKS.md, "Simulation cost"); met continuously, they kick it less.
+  using Contact = PlatformSettings::BallContact;
+  EXPECT_LT(LargestSidewaysBounce(Body::kTwoPieces, Contact::kContinuous), 100);
+  EXPECT_LT(LargestSidewaysBounce(Body::kTwoPieces, Contact::kDiscrete), 100);
+  EXPECT_GT(LargestSidewaysBounce(Body::kElevenPieces, Contact::kDiscrete), 250);
+  RecordProperty("eleven_pieces_continuous_mm_s", std::to_string(LargestSidewaysBounce(Body::kElevenPieces, Contact::kContinuous)));
 }
 
 TEST(SimTest, RobotMassIsThePlatforms) {
@@ -196,6 +202,57 @@ TEST(SimTest, ContactHappensAtTheDrawnOutline) {
   RecordProperty("gap_mm", std::to_string(gap));
   EXPECT_LE(gap, 1.0);
   EXPECT_GE(gap, -1.0);
+}
+
+// How far (mm) the ball at `local` (robot frame, mm) is into the drawn outline: its radius
+// less the distance from its centre to the outline, or plus it with the centre inside.
+double SinkIntoOutline(b2Vec2 local) {
+  const std::vector<b2Vec2> outline = RobotOutline();
+  double nearest = 1e9;
+  bool inside = false;
+  for (size_t i = 0; i < outline.size(); ++i) {
+    const b2Vec2 a = outline[i], b = outline[(i + 1) % outline.size()], ab = b - a;
+    const float t = std::clamp(b2Dot(local - a, ab) / ab.LengthSquared(), 0.0f, 1.0f);
+    nearest = std::min(nearest, static_cast<double>((local - (a + t * ab)).Length()));
+    if ((a.y > local.y) != (b.y > local.y) && local.x < a.x + (local.y - a.y) / (b.y - a.y) * ab.x) inside = !inside;
+  }
+  return ball::kRadius + (inside ? nearest : -nearest);
+}
+
+// The deepest (mm) the fastest shot (1.6 m/s) sinks into a still robot facing north, over
+// shots from 150 mm away in directions 60 degrees either side of east, each aimed at a point
+// on the robot's centre line from 40 mm behind its centre to 40 mm ahead (its east corners).
+double DeepestSink(PlatformSettings::BallContact contact) {
+  double deepest = 0;
+  for (int from_deg = -60; from_deg <= 60; from_deg += 10)
+    for (double aim = -40; aim <= 40; aim += 4) {
+      PlatformSettings platform;
+      platform.ball_contact = contact;
+      SoccerWorld world(platform);
+      world.AddRobot(Pose{0, 0, 90});
+      const double angle = from_deg * M_PI / 180, x = 150 * std::cos(angle), y = aim + 150 * std::sin(angle);
+      world.AddBall(x, y, /*sensor=*/false, 0);
+      PlaceBall(world.ball(0), x, y, -1600 * std::cos(angle), -1600 * std::sin(angle));
+      for (int i = 0; i < 20; ++i) {
+        world.Step();
+        const b2Body& robot = world.robot(0);
+        const b2Vec2 local = robot.GetLocalPoint(world.ball(0).GetPosition());
+        deepest = std::max(deepest, SinkIntoOutline(kMmPerUnit * local));
+      }
+    }
+  return deepest;
+}
+
+TEST(SimTest, AFastShotStopsAtTheRobotsOutline) {
+  // Continuous contact: the ball is a Box2D bullet and meets the robot where it reaches it
+  // within the step (Box2D's skin and slop: about 1 mm). Met only at the ends of steps, a
+  // shot reaching a corner mid-step sinks most of a step's 27 mm into the robot.
+  const double continuous = DeepestSink(PlatformSettings::BallContact::kContinuous);
+  const double discrete = DeepestSink(PlatformSettings::BallContact::kDiscrete);
+  RecordProperty("continuous_mm", std::to_string(continuous));
+  RecordProperty("discrete_mm", std::to_string(discrete));
+  EXPECT_LT(continuous, 2.0);
+  EXPECT_GT(discrete, 10.0);
 }
 
 TEST(SimTest, BallBouncesOffTheWallWithItsRestitution) {

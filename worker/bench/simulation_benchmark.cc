@@ -136,7 +136,8 @@ using Body = sim::PlatformSettings::RobotBody;
 
 // A scenario simulated with one of the robot's two bodies (sim/robot.h). Benchmarks of the
 // eleven-piece body, the platform's before the two-piece one, carry the suffix
-// /ElevenPieces: the summary compares the two in the same run.
+// /ElevenPieces and meet the ball discretely, as that platform did (sim/platform.h): the
+// summary compares the platform before and after in the same run.
 struct Variant {
   const ScenarioInfo* info;
   Body body;
@@ -539,8 +540,10 @@ Case MakeCase(const Variant& variant) {
   Case c;
   c.info = &info;
   c.scenario = LoadScenario(SourcePath(info.scenario_file));
-  c.scenario.mutable_platform()->set_robot_body(variant.body == Body::kElevenPieces ? pb::Platform::ELEVEN_PIECES
-                                                                                    : pb::Platform::TWO_PIECES);
+  const bool before = variant.body == Body::kElevenPieces;
+  c.scenario.mutable_platform()->set_robot_body(before ? pb::Platform::ELEVEN_PIECES : pb::Platform::TWO_PIECES);
+  // The platform before issue 15 also met the ball discretely (sim/platform.h).
+  c.scenario.mutable_platform()->set_ball_contact(before ? pb::Platform::DISCRETE : pb::Platform::CONTINUOUS);
   c.network = LoadNetwork(SourcePath(info.network_file));
   c.platform = PlatformOf(c.scenario);
   const bool goal = info.kind == Kind::kDefending || info.kind == Kind::kKeeper;

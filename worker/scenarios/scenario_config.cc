@@ -29,6 +29,7 @@ void ResolvePlatform(pb::Platform& p, const Resolver& r) {
   r.Resolve(p, &P::intercept_reach_mm, &P::set_intercept_reach_mm, "platform.intercept_reach_mm", d.intercept_reach_mm, 0.0, 900.0);
   // Written out, so that a run's config hash names the body its results were measured with.
   if (p.robot_body() == P::ROBOT_BODY_UNSET) p.set_robot_body(P::TWO_PIECES);
+  if (p.ball_contact() == P::BALL_CONTACT_UNSET) p.set_ball_contact(P::CONTINUOUS);
 }
 
 // Each scenario type resolves its own message (ScenarioType's `resolve`).
@@ -77,6 +78,8 @@ sim::PlatformSettings PlatformOf(const pb::Scenario& resolved) {
   s.intercept_reach_mm = p.intercept_reach_mm();
   s.robot_body = p.robot_body() == pb::Platform::ELEVEN_PIECES ? sim::PlatformSettings::RobotBody::kElevenPieces
                                                               : sim::PlatformSettings::RobotBody::kTwoPieces;
+  s.ball_contact = p.ball_contact() == pb::Platform::DISCRETE ? sim::PlatformSettings::BallContact::kDiscrete
+                                                               : sim::PlatformSettings::BallContact::kContinuous;
   return s;
 }
 

@@ -6,10 +6,12 @@
 
 namespace cgnp::sim {
 
-b2Body* CreateBall(b2World& world, double x_mm, double y_mm, bool sensor, uintptr_t user_data) {
+b2Body* CreateBall(b2World& world, double x_mm, double y_mm, bool sensor, PlatformSettings::BallContact contact,
+                   uintptr_t user_data) {
   b2BodyDef def;
   def.type = sensor ? b2_staticBody : b2_dynamicBody;
   def.position = ToUnits(x_mm, y_mm);
+  def.bullet = !sensor && contact == PlatformSettings::BallContact::kContinuous;
   b2Body* body = world.CreateBody(&def);
   b2CircleShape circle;
   circle.m_radius = static_cast<float>(ball::kRadius / kMmPerUnit);

@@ -55,6 +55,12 @@ struct PlatformSettings {
   // figures measured with them and to measure against (cgnp-sim-bench).
   enum class RobotBody { kTwoPieces, kElevenPieces };
   RobotBody robot_body = RobotBody::kTwoPieces;
+  // Whether Box2D finds the ball's contacts with the robot continuously (the ball a bullet)
+  // or only at the ends of steps. Discrete was the platform's until the change; a shot
+  // reaching the robot's corner mid-step then sank into it, and where it came out depended on
+  // how the robot was cut into pieces (docs/BENCHMARKS.md, "Simulation cost").
+  enum class BallContact { kContinuous, kDiscrete };
+  BallContact ball_contact = BallContact::kContinuous;
 
   bool operator==(const PlatformSettings&) const = default;
 };

@@ -59,7 +59,7 @@ int SoccerWorld::AddRobot(const Pose& pose) {
 }
 
 int SoccerWorld::AddBall(double x_mm, double y_mm, bool sensor, int lane) {
-  balls_.push_back(CreateBall(world_, x_mm, y_mm, sensor, Tag(kBall, lane)));
+  balls_.push_back(CreateBall(world_, x_mm, y_mm, sensor, platform_.ball_contact, Tag(kBall, lane)));
   return static_cast<int>(balls_.size()) - 1;
 }
 
