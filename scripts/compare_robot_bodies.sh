@@ -7,6 +7,7 @@
 # figures can agree only statistically. Both bodies meet the ball as --contact says.
 #
 #   ./scripts/compare_robot_bodies.sh [--seeds N] [--stages-dir DIR] [--threads T] [--contact C]
+#                                     [--against BODY]
 #     --seeds N       seeds 6000001..6000000+N (default 21: 21,000 shots per goal network,
 #                     10,080 pursuit runs); they judge nothing else
 #     --stages-dir D  trained stages (pursuit/, rotation/, defending/, keeper/ with best.textproto):
@@ -14,6 +15,9 @@
 #     --threads T     evaluations at once (default 2)
 #     --contact C     platform.ball_contact: CONTINUOUS (the platform's, default) or DISCRETE
 #                     (the platform's before it, with which the eleven pieces were used)
+#     --against BODY  the body set beside TWO_PIECES: ELEVEN_PIECES (default, as Box2D gave
+#                     them their mass) or ELEVEN_PIECES_OUTLINE_MASS (the outline's mass,
+#                     centre and inertia, the two pieces': the cut alone differs)
 #
 # Prints one row per network and figure: the mean with each body, its standard error (a share
 # of independent shots or runs: binomial; a never-reset keeper's save rate and a fitness: over
@@ -25,19 +29,25 @@ seeds=21
 stages_dir=
 threads=2
 contact=CONTINUOUS
+against=ELEVEN_PIECES
 while [ $# -gt 0 ]; do
   case "$1" in
     --seeds) seeds=$2; shift 2 ;;
     --stages-dir) stages_dir=$2; shift 2 ;;
     --threads) threads=$2; shift 2 ;;
     --contact) contact=$2; shift 2 ;;
-    -h|--help) sed -n '2,20p' "$0"; exit 0 ;;
+    --against) against=$2; shift 2 ;;
+    -h|--help) sed -n '2,24p' "$0"; exit 0 ;;
     *) echo "compare_robot_bodies.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
 case "$contact" in
   CONTINUOUS|DISCRETE) ;;
   *) echo "compare_robot_bodies.sh: --contact $contact: give CONTINUOUS or DISCRETE" >&2; exit 2 ;;
+esac
+case "$against" in
+  ELEVEN_PIECES|ELEVEN_PIECES_OUTLINE_MASS) ;;
+  *) echo "compare_robot_bodies.sh: --against $against: give ELEVEN_PIECES or ELEVEN_PIECES_OUTLINE_MASS" >&2; exit 2 ;;
 esac
 
 bin=$(cgnp_binaries)
@@ -86,7 +96,7 @@ jobs=$work/jobs
 : >"$jobs"
 for i in "${!cases[@]}"; do
   IFS='|' read -r _ network scenario _ platform <<<"${cases[$i]}"
-  for body in TWO_PIECES ELEVEN_PIECES; do
+  for body in TWO_PIECES "$against"; do
     for ((k = 1; k <= seeds; k++)); do
       echo "$i $body $((6000000 + k)) $network $scenario robot_body: $body ball_contact: $contact$platform" >>"$jobs"
     done
@@ -107,7 +117,7 @@ for i in "${!cases[@]}"; do
   for figure in $figures; do
     m=${figure%%:*} kind=${figure#*:}
     declare -A mean=() se=()
-    for body in TWO_PIECES ELEVEN_PIECES; do
+    for body in TWO_PIECES "$against"; do
       values=
       for ((k = 1; k <= seeds; k++)); do
         line=$(cat "$work/result.$i.$body.$((6000000 + k))")
@@ -134,7 +144,7 @@ for i in "${!cases[@]}"; do
         }' <<<"$values")
     done
     awk -v name="$name" -v fig="$m" -v a="${mean[TWO_PIECES]}" -v sa="${se[TWO_PIECES]}" \
-        -v b="${mean[ELEVEN_PIECES]}" -v sb="${se[ELEVEN_PIECES]}" 'BEGIN {
+        -v b="${mean[$against]}" -v sb="${se[$against]}" 'BEGIN {
       d = a - b; s = sqrt(sa * sa + sb * sb)
       printf "%-44s %-14s %12.4f %12.4f %12.4f %12.4f %+10.4f %6.2f\n", name, fig, a, sa, b, sb, d, (s > 0 ? d / s : 0) }'
     unset mean se

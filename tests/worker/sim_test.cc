@@ -55,6 +55,7 @@ TEST(SimTest, RobotBodiesHaveTheirPieces) {
   const auto two = RobotShapes(Body::kTwoPieces), eleven = RobotShapes(Body::kElevenPieces);
   ASSERT_EQ(two.size(), 2u);
   ASSERT_EQ(eleven.size(), 11u);
+  EXPECT_EQ(RobotShapes(Body::kElevenPiecesOutlineMass).size(), 11u);
   for (const Outline& piece : two) EXPECT_LE(piece.points_mm.size(), static_cast<size_t>(b2_maxPolygonVertices));
 }
 
@@ -80,7 +81,8 @@ TEST(SimTest, BothRobotBodiesCoverExactlyTheOutline) {
 
 TEST(SimTest, TwoPieceRobotHasTheOutlinesMassCentreAndInertia) {
   // The outline's area and polar second moment about its origin by the shoelace sums, apart
-  // from Box2D's own polygon mass.
+  // from Box2D's own polygon mass. The eleven pieces with the outline's mass get the same;
+  // with Box2D's mass of their pieces, 10% less inertia.
   const std::vector<b2Vec2> v = RobotOutline();
   double area = 0, moment = 0;
   for (size_t i = 0; i < v.size(); ++i) {
@@ -89,17 +91,23 @@ TEST(SimTest, TwoPieceRobotHasTheOutlinesMassCentreAndInertia) {
     area += cross / 2;
     moment += cross * (a.x * a.x + a.x * b.x + b.x * b.x + a.y * a.y + a.y * b.y + b.y * b.y) / 12;
   }
-  const PlatformSettings platform;
-  SoccerWorld world(platform);
-  world.AddRobot(Pose{0, 0, 0});
-  const b2Body& robot = world.robot(0);
   const double mm2_per_unit2 = kMmPerUnit * kMmPerUnit;
-  EXPECT_NEAR(robot.GetMass(), platform.robot_mass_kg, 1e-6);
-  EXPECT_NEAR(robot.GetLocalCenter().Length(), 0, 1e-6);
-  const double expected = platform.robot_mass_kg * moment / area / mm2_per_unit2;
-  EXPECT_NEAR(robot.GetInertia(), expected, 1e-5 * expected);
-  const b2MassData data = RobotMassData(platform);
-  EXPECT_FLOAT_EQ(data.I, robot.GetInertia());
+  for (Body body : {Body::kTwoPieces, Body::kElevenPiecesOutlineMass, Body::kElevenPieces}) {
+    PlatformSettings platform;
+    platform.robot_body = body;
+    SoccerWorld world(platform);
+    world.AddRobot(Pose{0, 0, 0});
+    const b2Body& robot = world.robot(0);
+    EXPECT_NEAR(robot.GetMass(), platform.robot_mass_kg, 1e-6);
+    EXPECT_NEAR(robot.GetLocalCenter().Length(), 0, 1e-6);
+    const double expected = platform.robot_mass_kg * moment / area / mm2_per_unit2;
+    if (body == Body::kElevenPieces) {
+      EXPECT_NEAR(robot.GetInertia() / expected, 814.0 / 904.5, 0.002);
+      continue;
+    }
+    EXPECT_NEAR(robot.GetInertia(), expected, 1e-5 * expected);
+    EXPECT_FLOAT_EQ(RobotMassData(platform).I, robot.GetInertia());
+  }
 }
 
 // The largest sideways speed (mm/s) of a ball shot square at the side of a still robot

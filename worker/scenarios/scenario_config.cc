@@ -76,8 +76,10 @@ sim::PlatformSettings PlatformOf(const pb::Scenario& resolved) {
   s.keeper_line_half_length_mm = p.keeper_line_half_length_mm();
   s.intercept_lead_mm = p.intercept_lead_mm();
   s.intercept_reach_mm = p.intercept_reach_mm();
-  s.robot_body = p.robot_body() == pb::Platform::ELEVEN_PIECES ? sim::PlatformSettings::RobotBody::kElevenPieces
-                                                              : sim::PlatformSettings::RobotBody::kTwoPieces;
+  using Body = sim::PlatformSettings::RobotBody;
+  s.robot_body = p.robot_body() == pb::Platform::ELEVEN_PIECES                ? Body::kElevenPieces
+                 : p.robot_body() == pb::Platform::ELEVEN_PIECES_OUTLINE_MASS ? Body::kElevenPiecesOutlineMass
+                                                                              : Body::kTwoPieces;
   s.ball_contact = p.ball_contact() == pb::Platform::DISCRETE ? sim::PlatformSettings::BallContact::kDiscrete
                                                                : sim::PlatformSettings::BallContact::kContinuous;
   return s;

@@ -52,8 +52,9 @@ struct PlatformSettings {
   double intercept_reach_mm = 0;
   // The robot's convex pieces in Box2D (sim/robot.h): the same outline either way. Eleven
   // pieces were the platform's until two replaced them; they are kept to reproduce the
-  // figures measured with them and to measure against (cgnp-sim-bench).
-  enum class RobotBody { kTwoPieces, kElevenPieces };
+  // figures measured with them and to measure against (cgnp-sim-bench), with their own
+  // mass as Box2D gave it or, to compare the cut alone, the outline's.
+  enum class RobotBody { kTwoPieces, kElevenPieces, kElevenPiecesOutlineMass };
   RobotBody robot_body = RobotBody::kTwoPieces;
   // Whether Box2D finds the ball's contacts with the robot continuously (the ball a bullet)
   // or only at the ends of steps. Discrete was the platform's until the change; a shot

@@ -71,7 +71,7 @@ const std::vector<b2PolygonShape>& RobotPolygons(PlatformSettings::RobotBody bod
   using Body = PlatformSettings::RobotBody;
   static const std::vector<b2PolygonShape> two = ToBox2dPolygons(RobotShapes(Body::kTwoPieces));
   static const std::vector<b2PolygonShape> eleven = ToBox2dPolygons(RobotShapes(Body::kElevenPieces));
-  return body == Body::kElevenPieces ? eleven : two;
+  return body == Body::kTwoPieces ? two : eleven;
 }
 
 float HeadingRadians(double degrees) { return static_cast<float>(degrees * M_PI / 180.0); }
@@ -87,7 +87,7 @@ std::vector<b2Vec2> RobotOutline() {
 }
 
 std::vector<Outline> RobotShapes(PlatformSettings::RobotBody body) {
-  return body == PlatformSettings::RobotBody::kElevenPieces ? ElevenPieces() : TwoPieces();
+  return body == PlatformSettings::RobotBody::kTwoPieces ? TwoPieces() : ElevenPieces();
 }
 
 b2MassData RobotMassData(const PlatformSettings& platform) {
@@ -117,7 +117,7 @@ b2Body* CreateRobot(b2World& world, const Pose& pose, const PlatformSettings& pl
   if (platform.robot_body == PlatformSettings::RobotBody::kElevenPieces) {
     // As before the two-piece body: density 1 over the pieces as Box2D stores them (each
     // 1 mm smaller all round, which drops the thin prongs' share), scaled to the platform's
-    // mass: 10% less inertia than the outline's.
+    // mass: 10% less inertia than the outline's. Every other body has the outline's.
     b2MassData mass;
     body->GetMassData(&mass);
     const float scale = static_cast<float>(platform.robot_mass_kg) / mass.mass;

@@ -23,7 +23,8 @@ std::vector<b2Vec2> RobotOutline();
 
 // The outline's convex pieces, as the platform's `robot_body` says: two hexagons (the
 // default), or the eleven pieces of the platform before them (the main body, and per scoop two
-// prongs and three pocket triangles), which cost Box2D more for the same outline.
+// prongs and three pocket triangles), which cost Box2D more for the same outline. Either
+// eleven-piece body has the same pieces; only their mass differs (CreateRobot).
 std::vector<Outline> RobotShapes(PlatformSettings::RobotBody body);
 
 // The two-piece robot's mass data: the platform's mass spread evenly over the outline, its
