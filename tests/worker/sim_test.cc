@@ -217,14 +217,12 @@ TEST(SimTest, ContactHappensAtTheDrawnOutline) {
 double SinkIntoOutline(b2Vec2 local) {
   const std::vector<b2Vec2> outline = RobotOutline();
   double nearest = 1e9;
-  bool inside = false;
   for (size_t i = 0; i < outline.size(); ++i) {
-    const b2Vec2 a = outline[i], b = outline[(i + 1) % outline.size()], ab = b - a;
+    const b2Vec2 a = outline[i], ab = outline[(i + 1) % outline.size()] - a;
     const float t = std::clamp(b2Dot(local - a, ab) / ab.LengthSquared(), 0.0f, 1.0f);
     nearest = std::min(nearest, static_cast<double>((local - (a + t * ab)).Length()));
-    if ((a.y > local.y) != (b.y > local.y) && local.x < a.x + (local.y - a.y) / (b.y - a.y) * ab.x) inside = !inside;
   }
-  return ball::kRadius + (inside ? nearest : -nearest);
+  return ball::kRadius + (InOutline(outline, local) ? nearest : -nearest);
 }
 
 // The deepest (mm) the fastest shot (1.6 m/s) sinks into a still robot facing north, over

@@ -27,7 +27,8 @@ void ResolvePlatform(pb::Platform& p, const Resolver& r) {
             d.keeper_line_half_length_mm, 50.0, 900.0);
   r.Resolve(p, &P::intercept_lead_mm, &P::set_intercept_lead_mm, "platform.intercept_lead_mm", d.intercept_lead_mm, 0.0, 200.0);
   r.Resolve(p, &P::intercept_reach_mm, &P::set_intercept_reach_mm, "platform.intercept_reach_mm", d.intercept_reach_mm, 0.0, 900.0);
-  // Written out, so that a run's config hash names the body its results were measured with.
+  // Written out, so that a run's config hash names the body and the ball contact its results
+  // were measured with.
   if (p.robot_body() == P::ROBOT_BODY_UNSET) p.set_robot_body(P::TWO_PIECES);
   if (p.ball_contact() == P::BALL_CONTACT_UNSET) p.set_ball_contact(P::CONTINUOUS);
 }
